@@ -1,5 +1,6 @@
 // The simulator and campaigns, end to end (docs/performance.md has the measured figures):
-//   - one full RemusSimulation::step() (plant RK4, both controllers, fins, current, sensors,
+//   - one full SampledLoop<remus::Vehicle, remus::Autopilot>::step() (plant RK4, both
+//     controllers, fins, current, sensors,
 //     metrics, logging) at h = Ts = 0.01 s on the shipped scenarios — target ≤ 0.7 µs;
 //   - the whole paper-disturbed run (200 s, assembled and flown) as simulated seconds per wall
 //     second — target ≥ 10 000× real time;
@@ -14,14 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "afsmc/sim/remus_simulation.hpp"
+#include "afsmc/make_run.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
 namespace {
-
-using afsmc::sim::RemusSimulation;
 
 std::filesystem::path scenario_path(const char* name) {
   return std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / name;
@@ -29,11 +28,13 @@ std::filesystem::path scenario_path(const char* name) {
 
 void BM_SimulationStep(benchmark::State& bench, const char* scenario) {
   const afsmc::Scenario s = afsmc::io::load_scenario(scenario_path(scenario));
-  auto sim = std::make_unique<RemusSimulation>(s);
+  auto sim =
+      std::make_unique<afsmc::remus::RemusLoop>(afsmc::remus::make_loop(s.remus(), s.simulation));
   for (auto _ : bench) {
     if (!sim->step()) {  // once per 20 000 steps: a fresh run, not timed
       bench.PauseTiming();
-      sim = std::make_unique<RemusSimulation>(s);
+      sim = std::make_unique<afsmc::remus::RemusLoop>(
+          afsmc::remus::make_loop(s.remus(), s.simulation));
       bench.ResumeTiming();
     }
   }
@@ -51,9 +52,9 @@ void BM_WholeRun(benchmark::State& bench) {
   const afsmc::Scenario s = afsmc::io::load_scenario(
       scenario_path("paper-disturbed.toml"), {fmt::format("simulation.duration_s={}", duration)});
   for (auto _ : bench) {
-    RemusSimulation sim(s);
-    sim.run();
-    benchmark::DoNotOptimize(sim.state());
+    auto sim = afsmc::make_run(s);
+    sim->run();
+    benchmark::DoNotOptimize(sim->trajectory().rows());
   }
   bench.counters["x_realtime"] =
       benchmark::Counter(duration, benchmark::Counter::kIsIterationInvariantRate);

@@ -3,55 +3,93 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "afsmc/math/angle.hpp"
 
 namespace afsmc::io {
 
 bool Acceptance::passed() const noexcept {
-  return finite && fins_within_limit && std::isfinite(depth_held_from_s) &&
-         std::isfinite(heading_held_from_s);
+  return finite && std::all_of(channels.begin(), channels.end(),
+                               [](const ChannelAcceptance& c) { return c.passed; });
+}
+
+const ChannelAcceptance& Acceptance::channel(std::string_view name) const {
+  for (const auto& c : channels)
+    if (c.name == name) return c;
+  throw std::out_of_range("no channel '" + std::string(name) + "' in the acceptance");
 }
 
 namespace {
 
-// The first logged time from which |error| ≤ tolerance holds to the end; NaN if it fails at the
-// end.
-template <typename Error>
-double held_from(std::span<const double> t, Error error, double tolerance) {
-  double from = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t i = t.size(); i-- > 0;) {
-    if (!(std::abs(error(i)) <= tolerance)) break;
-    from = t[i];
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The steady stretches of a reference: between its transitions, [end_k, begin_{k+1}).
+std::vector<TimeInterval> steady_stretches(std::vector<TimeInterval> moving) {
+  std::sort(moving.begin(), moving.end(),
+            [](const TimeInterval& a, const TimeInterval& b) { return a.begin < b.begin; });
+  std::vector<TimeInterval> steady;
+  double from = -std::numeric_limits<double>::infinity();
+  for (const TimeInterval& m : moving) {
+    if (m.begin > from) steady.push_back({from, m.begin});
+    from = std::max(from, m.end);
   }
-  return from;
+  if (from < std::numeric_limits<double>::infinity())
+    steady.push_back({from, std::numeric_limits<double>::infinity()});
+  return steady;
 }
 
 }  // namespace
 
-Acceptance evaluate_acceptance(const Trajectory& tr, double fin_limit_deg, double depth_tolerance_m,
-                               double heading_tolerance_deg) {
+Acceptance evaluate_acceptance(const sim::Run& run) {
   Acceptance a;
-  a.depth_tolerance_m = depth_tolerance_m;
-  a.heading_tolerance_deg = heading_tolerance_deg;
-  const auto t = tr.column("t"), z = tr.column("z"), psi = tr.column("psi");
-  const auto z_ref = tr.column("z_ref"), psi_ref = tr.column("psi_ref");
-  const auto ds = tr.column("delta_s"), dr = tr.column("delta_r");
-  const auto depth_error = [&](std::size_t i) { return z_ref[i] - z[i]; };
-  const auto heading_error = [&](std::size_t i) { return rad2deg(ssa(psi_ref[i] - psi[i])); };
-  a.depth_held_from_s = held_from(t, depth_error, depth_tolerance_m);
-  a.heading_held_from_s = held_from(t, heading_error, heading_tolerance_deg);
-  if (!t.empty()) {
-    a.final_depth_error_m = depth_error(t.size() - 1);
-    a.final_heading_error_deg = heading_error(t.size() - 1);
-  }
-  for (const char* name : {"x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"})
+  const Trajectory& tr = run.trajectory();
+  const sim::AcceptanceSpec& spec = run.acceptance();
+  a.settle_s = spec.settle_s;
+  const auto t = tr.column("t");
+  for (const std::string& name : run.plant_columns())
     for (const double v : tr.column(name))
       a.finite = a.finite && std::isfinite(v);
-  for (std::size_t i = 0; i < t.size(); ++i)
-    a.max_abs_fin_deg =
-        std::max({a.max_abs_fin_deg, std::abs(rad2deg(ds[i])), std::abs(rad2deg(dr[i]))});
-  a.fins_within_limit = a.max_abs_fin_deg <= fin_limit_deg * (1.0 + 1e-12);
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    const sim::ChannelSpec& ch = run.channel(c);
+    const auto display = [&](double x) { return ch.angle ? rad2deg(x) : x; };
+    ChannelAcceptance r;
+    r.name = ch.name;
+    r.unit = ch.angle ? "deg" : ch.unit;
+    r.tolerance = spec.tolerance.at(c);
+    const auto y = tr.column(ch.output), ref = tr.column(ch.reference);
+    const auto u = tr.column(ch.actuator);
+    const auto error = [&](std::size_t i) {
+      return display(ch.angle ? ssa(ref[i] - y[i]) : ref[i] - y[i]);
+    };
+    r.final_error = t.empty() ? kNaN : error(t.size() - 1);
+    r.max_settled_error = std::isfinite(spec.settle_s) ? 0.0 : kNaN;
+    r.held_from_s = kNaN;
+    for (const TimeInterval& stretch : steady_stretches(run.transitions(c))) {
+      // Samples of the stretch: begin ≤ t < end.
+      const auto first = std::lower_bound(t.begin(), t.end(), stretch.begin) - t.begin();
+      const auto last = std::lower_bound(t.begin(), t.end(), stretch.end) - t.begin();
+      if (first >= last) continue;
+      double held = kNaN;
+      for (auto i = last; i-- > first;) {
+        if (!(std::abs(error(static_cast<std::size_t>(i))) <= r.tolerance)) break;
+        held = t[static_cast<std::size_t>(i)];
+      }
+      const double deadline =
+          std::max(stretch.begin, t[static_cast<std::size_t>(first)]) + spec.settle_s;
+      if (!std::isfinite(held) || held > deadline) r.passed = false;
+      if (std::isfinite(spec.settle_s))
+        for (auto i = first; i < last; ++i)
+          if (t[static_cast<std::size_t>(i)] >= deadline)
+            r.max_settled_error =
+                std::max(r.max_settled_error, std::abs(error(static_cast<std::size_t>(i))));
+      r.held_from_s = held;
+    }
+    for (const double v : u)
+      r.max_abs_actuator = std::max(r.max_abs_actuator, std::abs(v));
+    if (!(r.max_abs_actuator <= ch.actuator_limit * (1.0 + 1e-12))) r.passed = false;
+    a.channels.push_back(std::move(r));
+  }
   return a;
 }
 

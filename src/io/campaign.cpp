@@ -8,7 +8,6 @@
 #include <memory>
 #include <sstream>
 
-#include "afsmc/sim/remus_simulation.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
 #include "afsmc_io/run_outputs.hpp"
@@ -34,13 +33,10 @@ std::string key_of(const std::string& assignment) {
 std::string try_scenario(const std::string& text, const std::string& source,
                          const std::vector<std::string>& overrides) {
   try {
-    const Scenario s = parse_scenario(text, source, overrides);
-    const auto sim = std::make_unique<sim::RemusSimulation>(s);
+    (void)assemble(read_scenario(text, source, overrides));
     return {};
   } catch (const ScenarioError& e) {
     return e.what();
-  } catch (const ParameterError& e) {
-    return fmt::format("{}: {}", source, e.what());
   }
 }
 
@@ -72,7 +68,10 @@ Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
 
   text_ = read_file(options_.scenario_file);
   const std::string source = options_.scenario_file.string();
-  base_ = parse_scenario(text_, source, options_.sets);  // ScenarioError: exit 2
+  const ReadScenario base = read_scenario(text_, source, options_.sets);  // ScenarioError: exit 2
+  base_ = base.scenario;
+  if (assemble(base)->channel_count() != kCampaignChannels)
+    throw CampaignError("campaigns record two channels; this plant has another number");
   name_ = base_.name.empty() ? options_.scenario_file.stem().string() : base_.name;
   seed_ = options_.seed ? *options_.seed : static_cast<std::uint64_t>(base_.simulation.seed);
   grid_ = EnvelopeGrid::of_run(base_.simulation.duration_s, base_.simulation.log_period_s);
@@ -123,9 +122,11 @@ RunRecord Campaign::run(std::int64_t index) const {
   r.metrics.fill(std::numeric_limits<double>::quiet_NaN());
   const std::vector<std::string> o = overrides(index, &r.drawn);
   const std::string source = options_.scenario_file.string();
-  std::unique_ptr<sim::RemusSimulation> simulation;
+  ReadScenario scenario;
+  std::unique_ptr<sim::Run> simulation;
   try {
-    simulation = std::make_unique<sim::RemusSimulation>(parse_scenario(text_, source, o));
+    scenario = read_scenario(text_, source, o);
+    simulation = assemble(scenario);
   } catch (const ScenarioError& e) {
     r.outcome = RunOutcome::bad_input;
     r.reason = e.what();
@@ -134,12 +135,8 @@ RunRecord Campaign::run(std::int64_t index) const {
       if (e.file() == "--set " + vary_[v].assignment(r.drawn[v]))
         r.reason = "--vary (drawn) " + r.reason.substr(6);
     return r;
-  } catch (const ParameterError& e) {
-    r.outcome = RunOutcome::bad_input;
-    r.reason = fmt::format("{}: {}", source, e.what());
-    return r;
   }
-  sim::RemusSimulation& s = *simulation;
+  sim::Run& s = *simulation;
   s.run();
   const sim::RunStatus& status = s.status();
   r.outcome =
@@ -147,28 +144,28 @@ RunRecord Campaign::run(std::int64_t index) const {
   if (r.outcome == RunOutcome::diverged)
     r.reason = fmt::format("diverged at t = {:.2f} s: {}", status.t, status.reason);
 
-  const ChannelMetricsResult depth = s.depth_metrics(), heading = s.heading_metrics();
-  const Acceptance a = evaluate_acceptance(s.trajectory(), s.scenario().vehicle.fin_limit_deg);
+  const Acceptance a = evaluate_acceptance(s);
   r.acceptance_passed = r.outcome == RunOutcome::finished && a.passed();
   std::size_t m = 0;
-  for (const ChannelMetricsResult* c : {&depth, &heading}) {
-    r.metrics[m++] = c->iae;
-    r.metrics[m++] = c->settling_time;
-    r.metrics[m++] = c->steady_state_error;
-    r.metrics[m++] = c->total_variation_rate;
-    r.metrics[m++] = c->high_frequency_power;
-    r.metrics[m++] = c->saturation_fraction;
+  for (std::size_t c = 0; c < kCampaignChannels; ++c) {
+    const ChannelMetricsResult metrics = s.metrics(c);
+    r.metrics[m++] = metrics.iae;
+    r.metrics[m++] = metrics.settling_time;
+    r.metrics[m++] = metrics.steady_state_error;
+    r.metrics[m++] = metrics.total_variation_rate;
+    r.metrics[m++] = metrics.high_frequency_power;
+    r.metrics[m++] = metrics.saturation_fraction;
   }
-  r.metrics[m++] = a.final_depth_error_m;
-  r.metrics[m++] = a.final_heading_error_deg;
+  for (std::size_t c = 0; c < kCampaignChannels; ++c)
+    r.metrics[m++] = a.channels[c].final_error;
 
   if (r.outcome == RunOutcome::finished) {
     const Trajectory& tr = s.trajectory();
-    r.envelope_z = sample_on_grid(tr.column("t"), tr.column("z"), grid_);
-    r.envelope_psi = sample_on_grid(tr.column("t"), tr.column("psi"), grid_);
+    r.envelope_z = sample_on_grid(tr.column("t"), tr.column(s.channel(0).output), grid_);
+    r.envelope_psi = sample_on_grid(tr.column("t"), tr.column(s.channel(1).output), grid_);
   }
   if (!options_.keep_runs_dir.empty())
-    write_run_outputs(options_.keep_runs_dir / run_folder(index), s);
+    write_run_outputs(options_.keep_runs_dir / run_folder(index), s, scenario.scenario);
   return r;
 }
 

@@ -12,61 +12,64 @@ namespace afsmc::io {
 
 namespace {
 
-std::string options_json(const sim::ChannelLaw& law) {
-  if (const auto* a = std::get_if<sim::AfsmcLaw>(&law)) {
-    const auto& p = a->params;
-    std::string b_hat;
-    for (Eigen::Index i = 0; i < a->state.b_hat.size(); ++i)
-      b_hat += (i ? ", " : "") + json_number(a->state.b_hat[i]);
-    return fmt::format(
-        R"("rules": {}, "alpha1": {}, "alpha2": {}, "robust": {{"boundary_layer": {}, "dead_zone": {}, "b_min": {}, "b_max": {}, "kappa_max": {}, "leakage": {}, "freeze_on_saturation": {}}}, "final_kappa": {}, "final_b": [{}])",
-        p.rules(), json_number(p.alpha1), json_number(p.alpha2), json_number(p.boundary_layer),
-        json_number(p.dead_zone), json_number(p.b_min), json_number(p.b_max),
-        json_number(p.kappa_max), json_number(p.leakage), p.freeze_on_saturation ? "true" : "false",
-        json_number(a->state.kappa_hat), b_hat);
+//! A law's report as the members of a JSON object (the caller writes the braces).
+class JsonMembers final : public ReportSink {
+ public:
+  explicit JsonMembers(std::string& out, int indent) : out_(out), indent_(indent) {}
+  void number(std::string_view key, double value) override { member(key, json_number(value)); }
+  void integer(std::string_view key, std::int64_t value) override {
+    member(key, fmt::format("{}", value));
   }
-  if (const auto* s = std::get_if<sim::SmcLaw>(&law))
-    return fmt::format(R"("delta": {}, "boundary_layer": {})", json_number(s->params.delta),
-                       json_number(s->params.boundary_layer));
-  const auto outer_json = [](const std::optional<sim::DepthLoop>& o) -> std::string {
-    if (!o) return "null";
-    return fmt::format(
-        R"({{"gamma": {}, "integral_gain": {}, "theta_max_rad": {}, "final_integral": {}}})",
-        json_number(o->params.gamma), json_number(o->params.integral_gain),
-        json_number(o->params.theta_max), json_number(o->state.integral));
-  };
-  if (const auto* p = std::get_if<sim::PidLaw>(&law))
-    return fmt::format(
-        R"("kp": {}, "td_s": {}, "ti_s": {}, "direction": {}, "final_integral": {}, "outer_loop": {})",
-        json_number(p->params.kp), json_number(p->params.td), json_number(p->params.ti),
-        json_number(p->params.direction), json_number(p->state.integral), outer_json(p->outer));
-  if (const auto* i = std::get_if<sim::IntegralSmcLaw>(&law))
-    return fmt::format(
-        R"("lambda": {}, "k_d": {}, "k_sigma": {}, "boundary_layer": {}, "anti_windup": {}, "final_integral": {}, "outer_loop": {})",
-        json_number(i->params.lambda), json_number(i->params.k_d), json_number(i->params.k_sigma),
-        json_number(i->params.boundary_layer), i->params.anti_windup ? "true" : "false",
-        json_number(i->state.integral), outer_json(i->outer));
-  return fmt::format(R"("deflection_rad": {})",
-                     json_number(std::get<sim::FixedLaw>(law).deflection));
-}
+  void boolean(std::string_view key, bool value) override { member(key, value ? "true" : "false"); }
+  void text(std::string_view key, std::string_view value) override {
+    member(key, quoted_string(value));
+  }
+  void numbers(std::string_view key, std::span<const double> values) override {
+    std::string list;
+    for (std::size_t i = 0; i < values.size(); ++i)
+      list += (i ? ", " : "") + json_number(values[i]);
+    member(key, "[" + list + "]");
+  }
+  void begin_object(std::string_view key) override {
+    member(key, "{");
+    firsts_.push_back(true);
+  }
+  void end_object() override {
+    firsts_.pop_back();
+    out_ += "}";
+  }
+  //! Adds `key: value` (value already JSON).
+  void member(std::string_view key, const std::string& value) {
+    if (!firsts_.back()) out_ += firsts_.size() > 1 ? ", " : ",\n";
+    if (firsts_.size() == 1) out_.append(static_cast<std::size_t>(indent_), ' ');
+    out_ += quoted_string(key) + ": " + value;
+    firsts_.back() = false;
+  }
 
-std::string channel_json(std::string_view controller, const sim::ChannelLaw& law,
-                         const ChannelMetricsResult& m, std::string_view unit) {
-  return fmt::format(
-      R"({{
-    "controller": {},
-    "unit": {},
-    "iae": {}, "itae": {}, "overshoot": {}, "rise_time_s": {}, "settling_time_s": {},
-    "steady_state_error": {}, "steady_state_abs_error": {},
-    "control_effort_rad2s": {}, "total_variation_rad_per_s": {}, "saturation_fraction": {},
-    "high_frequency_power_rad2": {},
-    {}
-  }})",
-      quoted_string(controller), quoted_string(unit), json_number(m.iae), json_number(m.itae),
-      json_number(m.overshoot), json_number(m.rise_time), json_number(m.settling_time),
-      json_number(m.steady_state_error), json_number(m.steady_state_abs_error),
-      json_number(m.control_effort), json_number(m.total_variation_rate),
-      json_number(m.saturation_fraction), json_number(m.high_frequency_power), options_json(law));
+ private:
+  std::string& out_;
+  int indent_;
+  std::vector<bool> firsts_{true};
+};
+
+void channel_json(std::string& out, const sim::Run& run, std::size_t c) {
+  const ChannelMetricsResult m = run.metrics(c);
+  out += "{\n";
+  JsonMembers j(out, 4);
+  run.report(c, j);
+  j.text("unit", run.channel(c).unit);
+  j.number("iae", m.iae);
+  j.number("itae", m.itae);
+  j.number("overshoot", m.overshoot);
+  j.number("rise_time_s", m.rise_time);
+  j.number("settling_time_s", m.settling_time);
+  j.number("steady_state_error", m.steady_state_error);
+  j.number("steady_state_abs_error", m.steady_state_abs_error);
+  j.number("control_effort_rad2s", m.control_effort);
+  j.number("total_variation_rad_per_s", m.total_variation_rate);
+  j.number("saturation_fraction", m.saturation_fraction);
+  j.number("high_frequency_power_rad2", m.high_frequency_power);
+  out += "\n  }";
 }
 
 }  // namespace
@@ -87,31 +90,30 @@ std::string trajectory_csv(const Trajectory& trajectory) {
   return out;
 }
 
-std::string metrics_json(const sim::RemusSimulation& run) {
-  const Scenario& s = run.scenario();
+std::string metrics_json(const sim::Run& run, const Scenario& s) {
   const auto& status = run.status();
-  return fmt::format(
-      R"({{
-  "scenario": {},
-  "status": {},
-  "status_reason": {},
-  "end_time_s": {},
-  "seed": {},
-  "depth": {},
-  "heading": {}
-}}
-)",
-      quoted_string(s.name), quoted_string(sim::to_string(status.code)),
-      quoted_string(status.reason), json_number(status.t), s.simulation.seed,
-      channel_json(s.depth.controller, run.depth_law(), run.depth_metrics(), "m"),
-      channel_json(s.heading.controller, run.heading_law(), run.heading_metrics(), "rad"));
+  std::string out = "{\n";
+  JsonMembers top(out, 2);
+  top.text("scenario", s.name);
+  top.text("plant", kPlantKinds.name(s.plant));
+  top.text("status", sim::to_string(status.code));
+  top.text("status_reason", status.reason);
+  top.number("end_time_s", status.t);
+  top.integer("seed", s.simulation.seed);
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    std::string channel;
+    channel_json(channel, run, c);
+    top.member(run.channel(c).name, channel);
+  }
+  out += "\n}\n";
+  return out;
 }
 
-void write_run_outputs(const std::filesystem::path& dir, const sim::RemusSimulation& run) {
+void write_run_outputs(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s) {
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "scenario.resolved.toml", to_toml(run.scenario()));
+  write_file_atomically(dir / "scenario.resolved.toml", to_toml(s));
   write_file_atomically(dir / "trajectory.csv", trajectory_csv(run.trajectory()));
-  write_file_atomically(dir / "metrics.json", metrics_json(run));
+  write_file_atomically(dir / "metrics.json", metrics_json(run, s));
 }
 
 }  // namespace afsmc::io

@@ -15,7 +15,7 @@ foreach(file ${bad_files})
 endforeach()
 
 add_test(NAME cli.missing_file COMMAND ${expect} 2 "no/such\\.toml.*cannot open" $<TARGET_FILE:afsmc> check no/such.toml)
-add_test(NAME cli.bad_set COMMAND ${expect} 2 "--set depth\\.k1=-2:1:[0-9]+: depth\\.k1: must be > 0"
+add_test(NAME cli.bad_set COMMAND ${expect} 2 "--set depth\\.k1=-2: depth\\.k1: must be > 0"
          $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --set depth.k1=-2)
 add_test(NAME cli.unknown_option COMMAND ${expect} 2 "" $<TARGET_FILE:afsmc> run --frobnicate)
 add_test(NAME cli.no_command COMMAND ${expect} 2 "" $<TARGET_FILE:afsmc>)

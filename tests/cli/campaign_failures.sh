@@ -11,7 +11,7 @@ rm -rf "$work"
 csv="$work/runs.csv"
 test "$(wc -l < "$csv")" -eq 17
 diverged=$(grep -c ',diverged,diverged at t = [0-9.]* s: ' "$csv" || true)
-bad=$(grep -c ',bad_input,"*--vary (drawn) heading.lambda=-[0-9.e-]*:1:[0-9]*: heading.lambda: must be > 0' "$csv" || true)
+bad=$(grep -c ',bad_input,"*--vary (drawn) heading.lambda=-[0-9.e-]*: heading.lambda: must be > 0' "$csv" || true)
 finished=$(grep -c ',finished,' "$csv" || true)
 echo "diverged $diverged, bad input $bad, finished $finished"
 test "$diverged" -gt 0; test "$bad" -gt 0; test $((diverged + bad + finished)) -eq 16

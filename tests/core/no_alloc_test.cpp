@@ -10,9 +10,9 @@
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
+#include "afsmc/make_run.hpp"
 #include "afsmc/plant/reduced_pitch_model.hpp"
-#include "afsmc/sim/remus_simulation.hpp"
-#include "afsmc/sim/sensor_noise.hpp"
+#include "afsmc/remus/sensor_noise.hpp"
 #include "afsmc/surface/remus_surfaces.hpp"
 #include "allocation_counter.hpp"
 
@@ -58,11 +58,11 @@ TEST(NoAllocation, BaselineStepsAndSensorNoise) {
   afsmc::PidState pid_state;
   afsmc::DepthLoopState outer_state;
   afsmc::IntegralSmcState ismc_state;
-  afsmc::sim::SensorNoise noise({0.02, 0.001, 0.002, 0.003, 0.004}, 3);
+  afsmc::remus::SensorNoise noise({0.02, 0.001, 0.002, 0.003, 0.004}, 3);
   double sink = 0.0;
   const long n = allocations_during([&] {
     for (int k = 0; k < 10000; ++k) {
-      const afsmc::sim::Measurement m = noise.measure({0.001 * k, -0.02, 0.01, 0.5, 0.0});
+      const afsmc::remus::Measurement m = noise.measure({0.001 * k, -0.02, 0.01, 0.5, 0.0});
       const auto c = afsmc::pitch_command(outer, outer_state, 10.0 - m.z);
       const auto u = afsmc::step(pid, pid_state, c.theta_d - m.theta, -m.q, 0.01);
       (void)afsmc::advance(outer, outer_state, c, 10.0 - m.z, 0.01,
@@ -81,20 +81,21 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
        {std::pair{"pid", "integral_smc"}, {"integral_smc", "pid"}, {"afsmc", "smc"}}) {
     afsmc::Scenario s;
     s.simulation.duration_s = 20.0;
-    s.vehicle.fin_coefficient_factor = 2.0;
-    s.current.model = "gauss_markov";
-    s.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
-    s.current.direction_random = true;
-    s.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
-    s.sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
-    s.depth.controller = depth;
-    s.heading.controller = heading;
-    s.depth.pid.outer.outer_integral_gain = 0.05;
-    s.depth.pid.inner.ti_s = 5.0;
-    afsmc::sim::RemusSimulation sim(s);
+    auto& r = s.remus();
+    r.vehicle.fin_coefficient_factor = 2.0;
+    r.current.model = afsmc::remus::CurrentModel::gauss_markov;
+    r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
+    r.current.direction_random = true;
+    r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
+    r.sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
+    r.depth.laws.controller = depth;
+    r.heading.laws.controller = heading;
+    r.depth.outer_loop("pid")->outer_integral_gain = 0.05;
+    r.depth.laws.get<afsmc::PidLaw>().ti_s = 5.0;
+    const auto sim = afsmc::make_run(s);
     int steps = 0;
     const long n = allocations_during([&] {
-      while (steps < 1000 && sim.step())
+      while (steps < 1000 && sim->step())
         ++steps;
     });
     EXPECT_EQ(steps, 1000) << depth << "/" << heading;

@@ -111,7 +111,7 @@ TEST(DepthOuterLoop, IntegralAntiWindup) {
   // Within the limits: ∫z̃ += Ts·z̃.
   auto c = afsmc::pitch_command(p, x, 0.2);
   EXPECT_TRUE(afsmc::advance(p, x, c, 0.2, 0.01, 0, 1.0));
-  EXPECT_DOUBLE_EQ(x.integral, 0.002);
+  EXPECT_DOUBLE_EQ(x.integral.value, 0.002);
   // θ_d clamped at −θ_max and the integral would push it further down: frozen.
   c = afsmc::pitch_command(p, x, 5.0);
   EXPECT_FALSE(afsmc::advance(p, x, c, 5.0, 0.01, 0, 1.0));
@@ -120,7 +120,7 @@ TEST(DepthOuterLoop, IntegralAntiWindup) {
   c = afsmc::pitch_command(p, x, 0.2);
   EXPECT_FALSE(afsmc::advance(p, x, c, 0.2, 0.01, +1, 1.0));
   EXPECT_TRUE(afsmc::advance(p, x, c, 0.2, 0.01, -1, 1.0));
-  EXPECT_DOUBLE_EQ(x.integral, 0.004);
+  EXPECT_DOUBLE_EQ(x.integral.value, 0.004);
   // No integral gain: nothing advances.
   DepthLoopState y;
   EXPECT_FALSE(afsmc::advance({-0.5, 0.0}, y, c, 0.2, 0.01, 0, 1.0));

@@ -10,7 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include "afsmc/sim/remus_simulation.hpp"
+#include "afsmc/math/angle.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "reference_csv.hpp"
@@ -18,7 +18,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-using afsmc::sim::RemusSimulation;
 
 struct FlownRun {
   afsmc::Scenario scenario;
@@ -30,15 +29,14 @@ struct FlownRun {
 FlownRun fly(const std::string& name, const std::vector<std::string>& sets) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (name + ".toml");
   FlownRun run{afsmc::io::load_scenario(file, sets), {}, {}, {}, {}, {}, {}};
-  RemusSimulation sim(run.scenario);
-  sim.run();
-  EXPECT_EQ(sim.status().code, afsmc::sim::RunStatus::Code::finished) << sim.status().reason;
-  run.acceptance =
-      afsmc::io::evaluate_acceptance(sim.trajectory(), run.scenario.vehicle.fin_limit_deg);
-  run.depth = sim.depth_metrics();
-  run.heading = sim.heading_metrics();
+  const auto sim = afsmc::io::prepare_run(file, sets);
+  sim->run();
+  EXPECT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
+  run.acceptance = afsmc::io::evaluate_acceptance(*sim);
+  run.depth = sim->metrics(0);
+  run.heading = sim->metrics(1);
   for (const char* c : {"t", "z", "delta_s"}) {
-    const auto col = sim.trajectory().column(c);
+    const auto col = sim->trajectory().column(c);
     (c[0] == 't' ? run.t : c[0] == 'z' ? run.z : run.delta_s).assign(col.begin(), col.end());
   }
   return run;
@@ -46,10 +44,11 @@ FlownRun fly(const std::string& name, const std::vector<std::string>& sets) {
 
 std::string describe(const FlownRun& r) {
   std::ostringstream s;
-  s << "depth held from " << r.acceptance.depth_held_from_s << " s (final error "
-    << r.acceptance.final_depth_error_m << " m), heading held from "
-    << r.acceptance.heading_held_from_s << " s (final error "
-    << r.acceptance.final_heading_error_deg << " deg), max fin " << r.acceptance.max_abs_fin_deg
+  const auto& d = r.acceptance.channel("depth");
+  const auto& h = r.acceptance.channel("heading");
+  s << "depth held from " << d.held_from_s << " s (final error " << d.final_error
+    << " m), heading held from " << h.held_from_s << " s (final error " << h.final_error
+    << " deg), max fin " << afsmc::rad2deg(std::max(d.max_abs_actuator, h.max_abs_actuator))
     << " deg";
   return s.str();
 }
@@ -61,8 +60,8 @@ TEST(Baselines, IntegralSmcMeetsTheAcceptanceOnBothPaperCases) {
     const FlownRun r =
         fly(name, {"depth.controller=integral_smc", "heading.controller=integral_smc"});
     EXPECT_TRUE(r.acceptance.passed()) << name << ": " << describe(r);
-    EXPECT_LT(std::abs(r.acceptance.final_depth_error_m), 0.02) << name;
-    EXPECT_LT(std::abs(r.acceptance.final_heading_error_deg), 0.2) << name;
+    EXPECT_LT(std::abs(r.acceptance.channel("depth").final_error), 0.02) << name;
+    EXPECT_LT(std::abs(r.acceptance.channel("heading").final_error), 0.2) << name;
   }
 }
 
@@ -106,7 +105,7 @@ TEST(Baselines, PresteroDepthPidLimitCyclesOnTheNominalPlant) {
   EXPECT_GT(mean, 10.0);
   EXPECT_LT(mean, 11.0);
   EXPECT_GT(r.depth.saturation_fraction, 0.5);  // the stern planes at their limit most of the time
-  EXPECT_TRUE(r.acceptance.fins_within_limit);
+  EXPECT_LE(r.acceptance.channel("depth").max_abs_actuator, afsmc::deg2rad(13.6) * (1 + 1e-12));
 }
 
 // Remedy 1: more pitch damping (td = 0.5 s) and Prestero's steep outer loop holds the depth; a
@@ -117,13 +116,13 @@ TEST(Baselines, DampedPresteroPidHoldsTheDepthAndTheOuterIntegralRemovesTheOffse
   const FlownRun pd = fly("paper-nominal",
                           {"depth.controller=pid", "heading.controller=pid", "depth.pid.td_s=0.5"});
   EXPECT_TRUE(pd.acceptance.passed()) << describe(pd);
-  EXPECT_GT(pd.acceptance.final_depth_error_m, 0.02);
-  EXPECT_LT(pd.acceptance.final_depth_error_m, 0.1);
+  EXPECT_GT(pd.acceptance.channel("depth").final_error, 0.02);
+  EXPECT_LT(pd.acceptance.channel("depth").final_error, 0.1);
   const FlownRun pid =
       fly("paper-nominal", {"depth.controller=pid", "heading.controller=pid", "depth.pid.td_s=0.5",
                             "depth.pid.outer_integral_gain=0.05"});
   EXPECT_TRUE(pid.acceptance.passed()) << describe(pid);
-  EXPECT_LT(std::abs(pid.acceptance.final_depth_error_m), 0.005);
+  EXPECT_LT(std::abs(pid.acceptance.channel("depth").final_error), 0.005);
 }
 
 // The defaults of [depth.pid] are Prestero's gains as data/remus100-prestero2001.csv gives them.
@@ -132,12 +131,14 @@ TEST(Baselines, DepthPidDefaultsArePresterosGains) {
   for (const auto& [name, value] : reference_csv_values("controller"))
     controller[name] = std::stod(value);
   ASSERT_EQ(controller.size(), 3U);
-  const afsmc::scenario::DepthPid d;
-  EXPECT_EQ(d.inner.kp, controller.at("ctrl_pitch_Kp"));
-  EXPECT_EQ(d.inner.td_s, controller.at("ctrl_pitch_td"));
-  EXPECT_EQ(d.outer.gamma, controller.at("ctrl_depth_gamma"));
-  EXPECT_TRUE(std::isinf(d.inner.ti_s));        // a PD inner loop
-  EXPECT_EQ(d.outer.outer_integral_gain, 0.0);  // a proportional outer loop
+  const afsmc::remus::DepthConfig depth;
+  const auto& inner = depth.laws.get<afsmc::PidLaw>();
+  const auto& outer = *depth.outer_loop("pid");
+  EXPECT_EQ(inner.kp, controller.at("ctrl_pitch_Kp"));
+  EXPECT_EQ(inner.td_s, controller.at("ctrl_pitch_td"));
+  EXPECT_EQ(outer.gamma, controller.at("ctrl_depth_gamma"));
+  EXPECT_TRUE(std::isinf(inner.ti_s));        // a PD inner loop
+  EXPECT_EQ(outer.outer_integral_gain, 0.0);  // a proportional outer loop
 }
 
 }  // namespace

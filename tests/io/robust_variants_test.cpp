@@ -7,18 +7,17 @@
 #include <string>
 #include <vector>
 
-#include "afsmc/sim/remus_simulation.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-afsmc::sim::RemusSimulation fly(const std::string& scenario, std::vector<std::string> sets) {
+std::unique_ptr<afsmc::sim::Run> fly(const std::string& scenario, std::vector<std::string> sets) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (scenario + ".toml");
-  afsmc::sim::RemusSimulation sim(afsmc::io::load_scenario(file, sets));
-  sim.run();
-  EXPECT_EQ(sim.status().code, afsmc::sim::RunStatus::Code::finished) << sim.status().reason;
+  auto sim = afsmc::io::prepare_run(file, sets);
+  sim->run();
+  EXPECT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   return sim;
 }
 
@@ -29,8 +28,8 @@ const std::vector<std::string> kBoundaryLayer = {
 TEST(RobustVariants, BoundaryLayerLowersTheChatteringIndex) {
   const auto pure = fly("paper-nominal", {});
   const auto smooth = fly("paper-nominal", kBoundaryLayer);
-  for (const auto& [p, s] : {std::pair{pure.depth_metrics(), smooth.depth_metrics()},
-                             std::pair{pure.heading_metrics(), smooth.heading_metrics()}}) {
+  for (const auto& [p, s] : {std::pair{pure->metrics(0), smooth->metrics(0)},
+                             std::pair{pure->metrics(1), smooth->metrics(1)}}) {
     EXPECT_LT(s.total_variation_rate, 0.01 * p.total_variation_rate);
     EXPECT_LT(s.high_frequency_power, 0.01 * p.high_frequency_power);
   }
@@ -46,28 +45,28 @@ double kappa_at(const afsmc::Trajectory& tr, const char* column, double t) {
 }
 
 TEST(RobustVariants, OverAnHourOfNoiseThePureLawWindsUpAndTheDeadZoneDoesNot) {
-  const std::vector<std::string> noisy = {
-      "simulation.duration_s=3600", "simulation.log_period_s=1", "sensors.z_m=0.02",
-      "sensors.theta_deg=0.1",      "sensors.q_deg_s=0.2",       "sensors.psi_deg=0.1",
-      "sensors.r_deg_s=0.2"};
+  const std::vector<std::string> noisy = {"simulation.duration_s=3600", "simulation.log_period_s=1",
+                                          "sensors.z_m=0.02",           "sensors.theta_deg=0.1",
+                                          "sensors.q_deg_s=0.2",        "sensors.psi_deg=0.1",
+                                          "sensors.r_deg_s=0.2"};
   const auto pure = fly("paper-disturbed", noisy);
   std::vector<std::string> dead_zone = noisy;
   dead_zone.insert(dead_zone.end(), kBoundaryLayer.begin(), kBoundaryLayer.end());
   dead_zone.insert(dead_zone.end(), {"depth.afsmc.dead_zone=0.05", "heading.afsmc.dead_zone=0.05"});
   const auto bounded = fly("paper-disturbed", dead_zone);
   for (const char* column : {"kappa_pitch", "kappa_yaw"}) {
-    const double pure_half = kappa_at(pure.trajectory(), column, 1800.0);
-    const double pure_end = kappa_at(pure.trajectory(), column, 3600.0);
+    const double pure_half = kappa_at(pure->trajectory(), column, 1800.0);
+    const double pure_end = kappa_at(pure->trajectory(), column, 3600.0);
     EXPECT_GT(pure_end, 1.5 * pure_half) << column;  // still growing after half an hour
     EXPECT_GT(pure_end, 50.0) << column;
-    const double dz_half = kappa_at(bounded.trajectory(), column, 1800.0);
-    const double dz_end = kappa_at(bounded.trajectory(), column, 3600.0);
+    const double dz_half = kappa_at(bounded->trajectory(), column, 1800.0);
+    const double dz_end = kappa_at(bounded->trajectory(), column, 3600.0);
     EXPECT_LT(dz_end, 1.0) << column;
     EXPECT_LE(dz_end - dz_half, 1e-3) << column;  // no growth in the second half hour
   }
   // Both still hold the depth and the heading.
-  EXPECT_LT(std::abs(bounded.depth_metrics().steady_state_error), 0.5);
-  EXPECT_LT(std::abs(bounded.heading_metrics().steady_state_error), afsmc::deg2rad(1.0));
+  EXPECT_LT(std::abs(bounded->metrics(0).steady_state_error), 0.5);
+  EXPECT_LT(std::abs(bounded->metrics(1).steady_state_error), afsmc::deg2rad(1.0));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using afsmc::AfsmcLaw;
 using afsmc::Scenario;
 using afsmc::io::parse_scenario;
 using afsmc::io::ScenarioError;
@@ -20,10 +21,12 @@ using afsmc::io::ScenarioError;
 TEST(ScenarioFile, EmptyFileGivesTheDocumentedDefaults) {
   const Scenario s = parse_scenario("", "empty.toml");
   EXPECT_EQ(s, Scenario{});
-  EXPECT_EQ(s.depth.controller, "afsmc");
-  EXPECT_EQ(s.heading.afsmc.alpha1, 9.0);  // Section 5.1: steering α1 = 9
-  EXPECT_EQ(s.depth.afsmc.alpha1, 10.0);   // diving α1 = 10
-  EXPECT_EQ(s.depth.afsmc.b0.size(), 6U);
+  const auto& r = s.remus();
+  EXPECT_EQ(r.depth.laws.controller, "afsmc");
+  EXPECT_EQ(r.heading.laws.get<AfsmcLaw>().alpha1, 9.0);  // Section 5.1: steering α1 = 9
+  EXPECT_EQ(r.depth.laws.get<AfsmcLaw>().alpha1, 10.0);   // diving α1 = 10
+  EXPECT_EQ(r.depth.laws.get<AfsmcLaw>().b0.size(), 6U);
+  EXPECT_EQ(r.depth.surface_u0_mps, r.vehicle.u0_mps);
 }
 
 TEST(ScenarioFile, ReadsEveryTable) {
@@ -66,14 +69,16 @@ deflection_deg = -2.5
   EXPECT_EQ(s.name, "test");
   EXPECT_EQ(s.simulation.duration_s, 50.0);
   EXPECT_EQ(s.simulation.seed, 7);
-  EXPECT_EQ(s.vehicle.phi0_deg, 5.0);
-  ASSERT_EQ(s.vehicle.coefficients.size(), 2U);
-  EXPECT_EQ(s.current.model, "gauss_markov");
-  EXPECT_EQ(s.current.speed.maximum, 0.6);
-  EXPECT_TRUE(s.current.direction_random);
-  EXPECT_EQ(s.current.direction_process.initial, 45.0);  // starts at direction_deg
-  EXPECT_EQ(s.depth.smc.delta, 0.3);
-  EXPECT_EQ(s.heading.fixed.deflection_deg, -2.5);
+  const auto& r = s.remus();
+  EXPECT_EQ(r.vehicle.phi0_deg, 5.0);
+  ASSERT_EQ(r.vehicle.coefficients.size(), 2U);
+  EXPECT_EQ(r.current.model, afsmc::remus::CurrentModel::gauss_markov);
+  EXPECT_EQ(r.current.speed.maximum, 0.6);
+  EXPECT_TRUE(r.current.direction_random);
+  EXPECT_EQ(r.current.direction_process.initial, 45.0);  // starts at direction_deg
+  EXPECT_EQ(r.current.direction_process.mean, 45.0);
+  EXPECT_EQ(r.depth.laws.get<afsmc::SmcLaw>().delta, 0.3);
+  EXPECT_EQ(r.heading.laws.get<afsmc::FixedLaw>().deflection_deg, -2.5);
 }
 
 TEST(ScenarioFile, ResolvedTomlRoundTripsExactly) {
@@ -136,18 +141,19 @@ k_sigma = 0.125
 boundary_layer = 0.0
 )",
                                     "baselines.toml");
-  EXPECT_EQ(s.sensors.z_m, 0.02);
-  EXPECT_EQ(s.depth.controller, "pid");
-  EXPECT_EQ(s.depth.pid.outer.gamma, -0.5);
-  EXPECT_EQ(s.depth.pid.outer.theta_max_deg, 15.0);
-  EXPECT_EQ(s.depth.pid.inner.ti_s, 7.25);
-  EXPECT_EQ(s.depth.integral_smc.outer.gamma, -0.25);
-  EXPECT_EQ(s.depth.integral_smc.outer.outer_integral_gain, 0.05);  // its own default
-  EXPECT_FALSE(s.depth.integral_smc.inner.anti_windup);
-  EXPECT_EQ(s.heading.controller, "integral_smc");
-  EXPECT_TRUE(std::isinf(s.heading.pid.ti_s));
-  EXPECT_EQ(s.heading.pid.kp, 2.8);  // untouched default
-  EXPECT_EQ(s.heading.integral_smc.k_sigma, 0.125);
+  const auto& r = s.remus();
+  EXPECT_EQ(r.sensors.z_m, 0.02);
+  EXPECT_EQ(r.depth.laws.controller, "pid");
+  EXPECT_EQ(r.depth.outer_loop("pid")->gamma, -0.5);
+  EXPECT_EQ(r.depth.outer_loop("pid")->theta_max_deg, 15.0);
+  EXPECT_EQ(r.depth.laws.get<afsmc::PidLaw>().ti_s, 7.25);
+  EXPECT_EQ(r.depth.outer_loop("integral_smc")->gamma, -0.25);
+  EXPECT_EQ(r.depth.outer_loop("integral_smc")->outer_integral_gain, 0.05);  // its own default
+  EXPECT_FALSE(r.depth.laws.get<afsmc::IntegralSmcLaw>().anti_windup);
+  EXPECT_EQ(r.heading.laws.controller, "integral_smc");
+  EXPECT_TRUE(std::isinf(r.heading.laws.get<afsmc::PidLaw>().ti_s));
+  EXPECT_EQ(r.heading.laws.get<afsmc::PidLaw>().kp, 2.8);  // untouched default
+  EXPECT_EQ(r.heading.laws.get<afsmc::IntegralSmcLaw>().k_sigma, 0.125);
   const std::string resolved = afsmc::io::to_toml(s);
   EXPECT_EQ(parse_scenario(resolved, "resolved.toml"), s) << resolved;
   EXPECT_NE(resolved.find("[depth.integral_smc]"), std::string::npos);
@@ -156,7 +162,7 @@ boundary_layer = 0.0
   for (const char* c : {"afsmc", "smc", "fixed", "pid", "integral_smc"}) {
     const std::string d = std::string("depth.controller=") + c;
     const std::string h = std::string("heading.controller=") + c;
-    EXPECT_EQ(parse_scenario("", "set.toml", {d, h}).depth.controller, c);
+    EXPECT_EQ(parse_scenario("", "set.toml", {d, h}).remus().depth.laws.controller, c);
   }
 }
 
@@ -165,11 +171,12 @@ TEST(ScenarioFile, SetOverridesApplyWithTheSameValidation) {
       parse_scenario("[depth]\nk1 = 0.2\n", "base.toml",
                      {"depth.k1=0.3", "depth.controller=smc", "heading.afsmc.b0=[0,0,0,0,0,0]",
                       "simulation.seed=42", "current.model=constant", "current.speed_mps=0.25"});
-  EXPECT_EQ(s.depth.k1, 0.3);
-  EXPECT_EQ(s.depth.controller, "smc");
-  EXPECT_EQ(s.heading.afsmc.b0, std::vector<double>(6, 0.0));
+  const auto& r = s.remus();
+  EXPECT_EQ(r.depth.k1, 0.3);
+  EXPECT_EQ(r.depth.laws.controller, "smc");
+  EXPECT_EQ(r.heading.laws.get<AfsmcLaw>().b0, std::vector<double>(6, 0.0));
   EXPECT_EQ(s.simulation.seed, 42);
-  EXPECT_EQ(s.current.speed_mps, 0.25);
+  EXPECT_EQ(r.current.speed_mps, 0.25);
   try {
     (void)parse_scenario("", "base.toml", {"depth.k1=-1"});
     FAIL() << "negative gain accepted";
@@ -215,7 +222,7 @@ TEST(ScenarioFile, MalformedFilesAreRejectedAtTheirLineAndKey) {
     const int line = std::stoi(m[1]);
     const std::string key = m[2];
     try {
-      (void)afsmc::io::load_scenario(entry.path());
+      (void)afsmc::io::prepare_run(entry.path());  // read, then assembled: the core's checks too
       ADD_FAILURE() << entry.path() << " was accepted";
     } catch (const ScenarioError& e) {
       EXPECT_EQ(e.file(), entry.path().string()) << e.what();

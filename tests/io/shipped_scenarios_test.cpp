@@ -1,5 +1,5 @@
 // Every shipped scenario is a regression test: it is run and its metrics are compared with the
-// summary stored in tests/data/regression/NAME.txt (relative tolerance 1e-6, absolute 1e-9: the
+// summary stored in tests/data/regression/NAME.txt (relative tolerance 1e-9, absolute 1e-12: the
 // same binary is bit-reproducible; the tolerance absorbs compiler differences between the Release
 // and the sanitizer builds). The paper and robust cases must also pass the acceptance of the
 // paper reproduction. Refresh the stored summaries, after a deliberate change, with
@@ -13,7 +13,6 @@
 #include <map>
 #include <sstream>
 
-#include "afsmc/sim/remus_simulation.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
@@ -21,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::map<std::string, double> summary(const afsmc::sim::RemusSimulation& sim) {
+std::map<std::string, double> summary(const afsmc::sim::Run& sim) {
   std::map<std::string, double> m;
   const auto add = [&](const std::string& prefix, const afsmc::ChannelMetricsResult& r) {
     m[prefix + "iae"] = r.iae;
@@ -32,13 +31,11 @@ std::map<std::string, double> summary(const afsmc::sim::RemusSimulation& sim) {
     m[prefix + "total_variation_rate"] = r.total_variation_rate;
     m[prefix + "saturation_fraction"] = r.saturation_fraction;
   };
-  add("depth.", sim.depth_metrics());
-  add("heading.", sim.heading_metrics());
-  const auto& x = sim.state();
-  m["final.z"] = x[afsmc::remus::StateIndex::z];
-  m["final.psi"] = x[afsmc::remus::StateIndex::psi];
-  m["final.x"] = x[afsmc::remus::StateIndex::x];
-  m["final.y"] = x[afsmc::remus::StateIndex::y];
+  add("depth.", sim.metrics(0));
+  add("heading.", sim.metrics(1));
+  // The last logged row is the final state.
+  for (const char* c : {"z", "psi", "x", "y"})
+    m[std::string("final.") + c] = sim.trajectory().column(c).back();
   m["end_time"] = sim.status().t;
   return m;
 }
@@ -47,11 +44,10 @@ class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (GetParam() + ".toml");
-  const afsmc::Scenario s = afsmc::io::load_scenario(file);
-  afsmc::sim::RemusSimulation sim(s);
-  sim.run();
-  ASSERT_EQ(sim.status().code, afsmc::sim::RunStatus::Code::finished) << sim.status().reason;
-  const auto got = summary(sim);
+  const auto sim = afsmc::io::prepare_run(file);
+  sim->run();
+  ASSERT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
+  const auto got = summary(*sim);
 
   const fs::path stored =
       fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" / (GetParam() + ".txt");
@@ -77,12 +73,13 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
     if (std::isnan(expected)) {
       EXPECT_TRUE(std::isnan(actual)) << key;
     } else {
-      EXPECT_NEAR(actual, expected, 1e-9 + 1e-6 * std::abs(expected)) << key;
+      EXPECT_NEAR(actual, expected, 1e-12 + 1e-9 * std::abs(expected)) << key;
     }
   }
-  const auto acceptance = afsmc::io::evaluate_acceptance(sim.trajectory(), s.vehicle.fin_limit_deg);
-  EXPECT_TRUE(acceptance.passed()) << "depth held from " << acceptance.depth_held_from_s
-                                   << " s, heading from " << acceptance.heading_held_from_s << " s";
+  const auto acceptance = afsmc::io::evaluate_acceptance(*sim);
+  EXPECT_TRUE(acceptance.passed())
+      << "depth held from " << acceptance.channel("depth").held_from_s << " s, heading from "
+      << acceptance.channel("heading").held_from_s << " s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenarios,
@@ -111,20 +108,19 @@ TEST(ShippedScenarios, EveryScenarioFileIsCovered) {
 
 namespace {
 
-// DESIGN.md §5.3: the values the paper does not give must not be fragile. One at a time, each
+// docs/design.md §5.3: the values the paper does not give must not be fragile. One at a time, each
 // chosen value is halved or doubled (or Ts raised 5×) on the robust disturbed case; the
 // acceptance must still hold.
 class RobustPresetSweep : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RobustPresetSweep, AcceptanceHolds) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios/robust-disturbed.toml";
-  const afsmc::Scenario s = afsmc::io::load_scenario(file, {GetParam()});
-  afsmc::sim::RemusSimulation sim(s);
-  sim.run();
-  ASSERT_EQ(sim.status().code, afsmc::sim::RunStatus::Code::finished) << sim.status().reason;
-  const auto a = afsmc::io::evaluate_acceptance(sim.trajectory(), s.vehicle.fin_limit_deg);
-  EXPECT_TRUE(a.passed()) << GetParam() << ": final depth error " << a.final_depth_error_m
-                          << " m, heading error " << a.final_heading_error_deg << " deg";
+  const auto sim = afsmc::io::prepare_run(file, {GetParam()});
+  sim->run();
+  ASSERT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
+  const auto a = afsmc::io::evaluate_acceptance(*sim);
+  EXPECT_TRUE(a.passed()) << GetParam() << ": final depth error " << a.channel("depth").final_error
+                          << " m, heading error " << a.channel("heading").final_error << " deg";
 }
 
 INSTANTIATE_TEST_SUITE_P(OneAtATime, RobustPresetSweep,

@@ -1,20 +1,19 @@
 // Sensor noise: seeded Gaussian white noise on what the autopilots measure, from streams apart
 // from the ocean current's; the log and the metrics keep the true state.
-#include "afsmc/sim/sensor_noise.hpp"
+#include "afsmc/remus/sensor_noise.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "afsmc/sim/remus_simulation.hpp"
+#include "afsmc/make_run.hpp"
 
 namespace {
 
 using afsmc::Scenario;
-using afsmc::sim::Measurement;
-using afsmc::sim::RemusSimulation;
-using afsmc::sim::SensorNoise;
-using afsmc::sim::SensorNoiseParameters;
+using afsmc::remus::Measurement;
+using afsmc::remus::SensorNoise;
+using afsmc::remus::SensorNoiseParameters;
 
 const Measurement kTruth{10.0, -0.05, 0.01, 0.5, -0.02};
 
@@ -76,62 +75,67 @@ Scenario disturbed_with(const char* depth, const char* heading) {
   Scenario s;
   s.simulation.duration_s = 30.0;
   s.simulation.log_period_s = s.simulation.control_period_s;
-  s.vehicle.phi0_deg = 5.0;
-  s.vehicle.fin_coefficient_factor = 2.0;
-  s.current.model = "gauss_markov";
-  s.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
-  s.current.direction_deg = 120.0;
-  s.current.direction_random = true;
-  s.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
-  s.depth.controller = depth;
-  s.heading.controller = heading;
+  auto& r = s.remus();
+  r.vehicle.phi0_deg = 5.0;
+  r.vehicle.fin_coefficient_factor = 2.0;
+  r.current.model = afsmc::remus::CurrentModel::gauss_markov;
+  r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
+  r.current.direction_deg = 120.0;
+  r.current.direction_random = true;
+  r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
+  r.depth.laws.controller = depth;
+  r.heading.laws.controller = heading;
   return s;
 }
 
 Scenario noisy(Scenario s) {
-  s.sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
+  s.remus().sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
   return s;
 }
 
-std::vector<double> column(const RemusSimulation& sim, const char* name) {
+std::vector<double> column(const afsmc::sim::Run& sim, const char* name) {
   const auto c = sim.trajectory().column(name);
   return {c.begin(), c.end()};
 }
 
-TEST(RemusSimulationNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
+using RunPtr = std::unique_ptr<afsmc::sim::Run>;
+
+TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
   for (const auto& [depth, heading] : {std::pair{"pid", "integral_smc"}, {"afsmc", "pid"}}) {
-    RemusSimulation clean(disturbed_with(depth, heading)), a(noisy(disturbed_with(depth, heading))),
-        b(noisy(disturbed_with(depth, heading)));
-    clean.run();
-    a.run();
-    b.run();
-    ASSERT_EQ(a.status().code, afsmc::sim::RunStatus::Code::finished);
+    const RunPtr clean = afsmc::make_run(disturbed_with(depth, heading)),
+                 a = afsmc::make_run(noisy(disturbed_with(depth, heading))),
+                 b = afsmc::make_run(noisy(disturbed_with(depth, heading)));
+    clean->run();
+    a->run();
+    b->run();
+    ASSERT_EQ(a->status().code, afsmc::sim::RunStatus::Code::finished);
     for (const char* name : {"z", "theta", "psi", "delta_s", "delta_r_cmd", "s_pitch"})
-      EXPECT_EQ(column(a, name), column(b, name)) << name;
+      EXPECT_EQ(column(*a, name), column(*b, name)) << name;
     // Noise changes what the fins do, not the current's realization.
-    EXPECT_NE(column(a, "delta_s_cmd"), column(clean, "delta_s_cmd"));
-    EXPECT_NE(column(a, "delta_r_cmd"), column(clean, "delta_r_cmd"));
+    EXPECT_NE(column(*a, "delta_s_cmd"), column(*clean, "delta_s_cmd"));
+    EXPECT_NE(column(*a, "delta_r_cmd"), column(*clean, "delta_r_cmd"));
     for (const char* name : {"current_n", "current_e", "current_d"})
-      EXPECT_EQ(column(a, name), column(clean, name)) << name;
+      EXPECT_EQ(column(*a, name), column(*clean, name)) << name;
     Scenario other = noisy(disturbed_with(depth, heading));
     other.simulation.seed = 2;
-    RemusSimulation c(other);
-    c.run();
-    EXPECT_NE(column(a, "delta_s_cmd"), column(c, "delta_s_cmd"));
+    const RunPtr c = afsmc::make_run(other);
+    c->run();
+    EXPECT_NE(column(*a, "delta_s_cmd"), column(*c, "delta_s_cmd"));
   }
 }
 
 // The metrics see the true outputs: the depth IAE recomputed from the logged (true) depth, held
 // over each control period (log period = Ts), equals the simulator's.
-TEST(RemusSimulationNoise, MetricsAndLogUseTheTrueState) {
-  RemusSimulation sim(noisy(disturbed_with("pid", "pid")));
+TEST(RemusNoise, MetricsAndLogUseTheTrueState) {
+  const Scenario s = noisy(disturbed_with("pid", "pid"));
+  auto sim = afsmc::remus::make_loop(s.remus(), s.simulation);
   sim.run();
   const auto z = sim.trajectory().column("z");
-  const double Ts = sim.scenario().simulation.control_period_s;
+  const double Ts = s.simulation.control_period_s;
   double iae = 0;
   for (const double zi : z)
     iae += std::abs(10.0 - zi) * Ts;
-  EXPECT_NEAR(sim.depth_metrics().iae, iae, 1e-9 * iae);
+  EXPECT_NEAR(sim.metrics(0).iae, iae, 1e-9 * iae);
   // The log's last row is the final (true) state.
   EXPECT_EQ(z.back(), sim.state()[afsmc::remus::StateIndex::z]);
 }

@@ -1,6 +1,6 @@
 // The step loop of a fully assembled simulation allocates nothing: the shipped scenarios and the
 // other controllers, loaded and assembled first, then global operator new counted over every
-// RemusSimulation::step() (plant RK4, both controllers, fins, current, sensor noise, metrics,
+// SampledLoop::step() (plant RK4, both controllers, fins, current, sensor noise, metrics,
 // logging) to the end of the run. Its own executable, with allocation_counter.cpp.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "afsmc/sim/remus_simulation.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "allocation_counter.hpp"
 
@@ -41,8 +40,7 @@ TEST_P(StepLoop, AllocatesNothingFromTheFirstStepToTheEnd) {
   std::vector<std::string> sets = c.sets;
   sets.emplace_back("simulation.duration_s=30");
   const auto file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / c.scenario;
-  const auto sim =
-      std::make_unique<afsmc::sim::RemusSimulation>(afsmc::io::load_scenario(file, sets));
+  const auto sim = afsmc::io::prepare_run(file, sets);
   long steps = 0;
   const long before = allocation_count();
   while (sim->step())

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "afsmc/control/conditional_integrator.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/math/switching.hpp"
 #include "afsmc/parameter_error.hpp"
@@ -33,9 +34,9 @@ struct DepthLoopParameters {
   }
 };
 
-//! The outer loop's integral ∫z̃ dt [m·s].
+//! The outer loop's integral ∫z̃ dt [m·s] (unclamped: conditional integration alone).
 struct DepthLoopState {
-  double integral = 0;
+  ConditionalIntegrator integral;
 };
 
 //! The pitch command of one sample.
@@ -50,16 +51,17 @@ struct DepthLoopCommand {
                                                     const DepthLoopState& x,
                                                     double z_error) noexcept {
   DepthLoopCommand c;
-  c.theta_d_unclamped = p.gamma * (z_error + p.integral_gain * x.integral);
+  c.theta_d_unclamped = p.gamma * (z_error + p.integral_gain * x.integral.value);
   c.theta_d = std::isfinite(c.theta_d_unclamped)
                   ? clamp(c.theta_d_unclamped, -p.theta_max, p.theta_max)
                   : std::nan("");
   return c;
 }
 
-//! Advances ∫z̃ over Ts [s] by forward Euler after the inner loop has run, with anti-windup by
-//! conditional integration: the integral moves θ_d in the direction sgn(γ·z̃); it is frozen when
-//! θ_d is already clamped in that direction, or when the inner command is saturated
+//! Advances ∫z̃ over Ts [s] by forward Euler after the inner loop has run, with the project's
+//! anti-windup (ConditionalIntegrator) by conditional integration: the integral moves θ_d in the
+//! direction sgn(γ·z̃); it is frozen when θ_d is already clamped in that direction, or when the
+//! inner command is saturated
 //! (`fin_saturation` = saturation_side of the inner law) in the direction that raising θ_d
 //! pushes the fin, −d_inner (d_inner = the inner loop's control direction: both inner laws move
 //! u by −d_inner·Δθ_d). Returns whether the integral advanced. Allocates nothing.
@@ -69,12 +71,9 @@ inline bool advance(const DepthLoopParameters& p, DepthLoopState& x, const Depth
   if (!(p.integral_gain > 0.0) || !std::isfinite(z_error) || !std::isfinite(Ts) || !(Ts > 0.0))
     return false;
   const double theta_push = p.gamma * z_error;  // sign of the integral's effect on θ_d
-  const bool theta_clamped = (c.theta_d_unclamped >= p.theta_max && theta_push > 0.0) ||
-                             (c.theta_d_unclamped <= -p.theta_max && theta_push < 0.0);
-  if (theta_clamped || pushes_into_saturation(fin_saturation, -inner_direction * theta_push))
-    return false;
-  x.integral += Ts * z_error;
-  return true;
+  const bool blocked = clamped_towards(c.theta_d_unclamped, p.theta_max, theta_push) ||
+                       pushes_into_saturation(fin_saturation, -inner_direction * theta_push);
+  return x.integral.add(Ts * z_error, blocked);
 }
 
 }  // namespace afsmc

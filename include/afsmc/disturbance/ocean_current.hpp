@@ -49,13 +49,6 @@ using OceanCurrentModel = std::variant<NoCurrent, ConstantCurrent, GaussMarkovCu
 
 namespace detail {
 
-//! Re-throws a nested parameter's error under `prefix.parameter`.
-[[noreturn]] inline void rethrow_nested(const ParameterError& e, const std::string& prefix) {
-  const std::string what = e.what();
-  const std::size_t skip = e.parameter().size() + 2;  // "<parameter>: "
-  throw ParameterError(prefix + "." + e.parameter(), what.size() > skip ? what.substr(skip) : what);
-}
-
 inline void validate_angle(const CurrentAngle& angle, const std::string& name) {
   if (const double* fixed = std::get_if<double>(&angle)) {
     require_finite(*fixed, name);
@@ -63,7 +56,7 @@ inline void validate_angle(const CurrentAngle& angle, const std::string& name) {
     try {
       std::get<GaussMarkovParameters>(angle).validate();
     } catch (const ParameterError& e) {
-      rethrow_nested(e, name);
+      rethrow_under(e, name);
     }
   }
 }
@@ -81,7 +74,7 @@ inline void validate(const OceanCurrentModel& model) {
     try {
       random->speed.validate();
     } catch (const ParameterError& e) {
-      detail::rethrow_nested(e, "speed");
+      rethrow_under(e, "speed");
     }
     detail::validate_angle(random->horizontal_angle, "horizontal_angle");
     detail::validate_angle(random->vertical_angle, "vertical_angle");

@@ -9,7 +9,8 @@
 
 namespace afsmc {
 
-//! What a channel's run is measured against: one constant reference reached from y0.
+//! What a channel's run is measured against: a step from y0 to a reference (the final value of a
+//! reference signal).
 struct ChannelMetricsConfig {
   double y0 = 0.0;         //!< initial output [m] or [rad] (e.g. depth 0 m, heading 0 rad)
   double reference = 0.0;  //!< constant reference z_d [m] or ψ_d [rad]
@@ -78,11 +79,18 @@ class ChannelMetrics {
   [[nodiscard]] const ChannelMetricsConfig& config() const noexcept { return config_; }
 
   //! Records the sample taken at t [s], held over dt > 0 [s]: y the output [m] or [rad], u the
-  //! actual actuator deflection [rad].
+  //! actual actuator deflection [rad], for the constant reference of the config.
   void update(double t, double dt, double y, double u) noexcept {
+    update(t, dt, y, config_.reference, u);
+  }
+
+  //! The same against the reference r(t) of this sample (a reference signal): the errors are
+  //! r(t) − y; the step figures (overshoot, rise, settling band) stay those of the step from y0 to
+  //! config().reference, the reference's value at the end of the run.
+  void update(double t, double dt, double y, double reference, double u) noexcept {
     if (samples_ == 0) t_first_ = t;
     const double tau = t - t_first_;
-    const double e = difference(config_.reference, y);
+    const double e = difference(reference, y);
     const double abs_e = std::abs(e);
 
     iae_ += abs_e * dt;

@@ -1,30 +1,39 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
-#include "afsmc/sim/trajectory.hpp"
+#include "afsmc/sim/run.hpp"
 
 namespace afsmc::io {
 
-//! The paper-reproduction acceptance of a logged run: does the vehicle reach its depth and
-//! heading within a tolerance and stay there, with finite signals and fins within their limit?
-struct Acceptance {
-  double depth_tolerance_m = 0.5;
-  double heading_tolerance_deg = 1.0;
-  double depth_held_from_s =
-      0;  //!< from this logged time on |z − z_ref| ≤ tolerance; NaN: not at the end
-  double heading_held_from_s = 0;  //!< likewise for ssa(ψ − ψ_ref)
-  double final_depth_error_m = 0;  //!< z_ref − z at the end
-  double final_heading_error_deg = 0;
-  double max_abs_fin_deg = 0;  //!< largest actual deflection, both fin pairs
-  bool finite = true;          //!< no NaN or infinity in the state columns
-  bool fins_within_limit = true;
-  [[nodiscard]] bool passed() const noexcept;
+//! One channel's verdict. Errors and tolerance in the channel's display unit (degrees for
+//! angles, else its SI unit).
+struct ChannelAcceptance {
+  std::string name;      //!< "depth"
+  std::string unit;      //!< "m", "deg"
+  double tolerance = 0;  //!< allowed |r − y|
+  //! From this logged time on the error stays within tolerance to the end of the last steady
+  //! stretch of the reference (the end of the run for a constant one); NaN if not at its end.
+  double held_from_s = 0;
+  double final_error = 0;        //!< r − y at the last logged sample
+  double max_settled_error = 0;  //!< max |r − y| where it is judged (finite settle_s), else NaN
+  double max_abs_actuator = 0;   //!< largest actual actuator deflection [its SI unit]
+  bool passed = true;            //!< held in every steady stretch, actuator within its limit
 };
 
-//! Evaluates a trajectory with the columns t, z, psi, z_ref, psi_ref, delta_s, delta_r.
-[[nodiscard]] Acceptance evaluate_acceptance(const Trajectory& trajectory, double fin_limit_deg,
-                                             double depth_tolerance_m = 0.5,
-                                             double heading_tolerance_deg = 1.0);
+//! The acceptance of a run (sim::AcceptanceSpec): every channel holds its reference within
+//! tolerance in every steady stretch of the reference, settle_s after it begins (+inf: by its
+//! end); the plant's columns stay finite; every actuator within its limit.
+struct Acceptance {
+  std::vector<ChannelAcceptance> channels;
+  double settle_s = 0;
+  bool finite = true;  //!< no NaN or infinity in the plant's columns
+  [[nodiscard]] bool passed() const noexcept;
+  //! The channel named `name`; throws std::out_of_range if there is none.
+  [[nodiscard]] const ChannelAcceptance& channel(std::string_view name) const;
+};
+
+[[nodiscard]] Acceptance evaluate_acceptance(const sim::Run& run);
 
 }  // namespace afsmc::io

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "afsmc/sim/scenario.hpp"
+#include "afsmc/scenario.hpp"
 #include "afsmc_io/campaign_record.hpp"
 #include "afsmc_io/distribution.hpp"
 #include "afsmc_io/envelope.hpp"

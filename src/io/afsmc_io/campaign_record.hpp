@@ -27,6 +27,9 @@ struct CampaignMetric {
   bool signed_error;
 };
 
+//! The channels a campaign records (the REMUS depth and heading; campaigns of other plants come
+//! with them, see docs/architecture.md).
+inline constexpr std::size_t kCampaignChannels = 2;
 inline constexpr std::size_t kCampaignMetricCount = 14;
 
 //! The metrics of runs.csv, in column order: per channel (depth_, heading_) iae, settling_time,

@@ -1,17 +1,21 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "afsmc/sim/scenario.hpp"
+#include "afsmc/scenario.hpp"
+#include "afsmc/sim/run.hpp"
 
 namespace afsmc::io {
 
 //! A scenario that cannot be run: names the file (or the --set argument), the line and column,
-//! and the key. what() reads "FILE:LINE:COLUMN: KEY: MESSAGE".
+//! and the full key path. what() reads "FILE:LINE:COLUMN: KEY: MESSAGE", or, for a value given
+//! by --set, "--set KEY=VALUE: KEY: MESSAGE" (line and column 0).
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, int line, int column, std::string key,
@@ -20,28 +24,74 @@ class ScenarioError : public std::runtime_error {
   [[nodiscard]] int line() const noexcept { return line_; }
   [[nodiscard]] int column() const noexcept { return column_; }
   [[nodiscard]] const std::string& key() const noexcept { return key_; }
+  //! The message alone (what() without the position and key).
+  [[nodiscard]] const std::string& message() const noexcept { return message_; }
 
  private:
   std::string file_;
   int line_;
   int column_;
   std::string key_;
+  std::string message_;
 };
 
-//! Reads and validates a scenario file. `overrides` are "key.path=value" strings (the CLI's
-//! --set), applied before validation with the same rules; a value is read as TOML
-//! (`depth.k1=0.2`, `depth.afsmc.b0=[0,0,0,0,0,0]`), else as a string (`depth.controller=smc`).
-//! Strict: unknown keys (with a did-you-mean), wrong types and out-of-range values throw
-//! ScenarioError.
+//! Where a value came from: a position in a file, or a --set argument (line 0).
+struct Source {
+  std::string file;  //!< the file, or "--set KEY=VALUE"
+  int line = 0;
+  int column = 0;
+};
+
+//! Where each key of a scenario was given (full key paths, "depth.afsmc.b0"), so that a value
+//! the core rejects when the run is assembled is reported at its source. A key left at its
+//! default has no entry; a derived default (e.g. depth.surface_u0_mps) has the entry of the key
+//! it came from.
+struct SourceMap {
+  std::string file;  //!< the scenario's name in messages
+  std::map<std::string, Source, std::less<>> keys;
+
+  //! The ScenarioError for `key` (the nearest enclosing key with a source; else the file).
+  [[nodiscard]] ScenarioError error(const std::string& key, const std::string& message) const;
+};
+
+//! A scenario and where its values came from.
+struct ReadScenario {
+  Scenario scenario;
+  SourceMap sources;
+};
+
+//! Reads and validates a scenario file against the declarations of its keys (describe()).
+//! `overrides` are "key.path=value" strings (the CLI's --set), applied before validation with the
+//! same rules; a value is read as TOML (`depth.k1=0.2`, `depth.afsmc.b0=[0,0,0,0,0,0]`), else as
+//! a string (`depth.controller=smc`). Strict: unknown keys (with a did-you-mean, or naming the
+//! condition under which a key exists), wrong types, values out of their declared range and
+//! broken constraints throw ScenarioError.
+[[nodiscard]] ReadScenario read_scenario(std::string_view text, std::string_view source,
+                                         const std::vector<std::string>& overrides = {});
+[[nodiscard]] ReadScenario read_scenario_file(const std::filesystem::path& file,
+                                              const std::vector<std::string>& overrides = {});
+
+//! The scenario alone (read_scenario(...).scenario).
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& file,
                                      const std::vector<std::string>& overrides = {});
-
-//! The same from text; `source` names it in errors.
 [[nodiscard]] Scenario parse_scenario(std::string_view text, std::string_view source,
                                       const std::vector<std::string>& overrides = {});
+
+//! The run the scenario describes (make_run), with a value the core rejects reported as a
+//! ScenarioError at its source.
+[[nodiscard]] std::unique_ptr<sim::Run> assemble(const ReadScenario& scenario);
+
+//! Reads the file and assembles its run (ScenarioError for anything wrong).
+[[nodiscard]] std::unique_ptr<sim::Run> prepare_run(const std::filesystem::path& file,
+                                                    const std::vector<std::string>& overrides = {});
 
 //! The scenario as TOML, every value explicit (defaults included), floats in shortest
 //! round-trip form: parsing it gives back an identical Scenario.
 [[nodiscard]] std::string to_toml(const Scenario& scenario);
+
+//! Every key of every plant: section, key, type, unit, default, accepted values, doc — as
+//! Markdown (the key reference of docs/scenarios.md) or as an annotated TOML file.
+[[nodiscard]] std::string schema_markdown();
+[[nodiscard]] std::string schema_toml();
 
 }  // namespace afsmc::io

@@ -1,25 +1,30 @@
-// afsmc: the command-line front of the simulator. A thin shell over library calls:
+// The afsmc command line, a thin shell over library calls:
 //   afsmc run SCENARIO.toml [--out DIR] [--set K=V]... [--no-figures]
 //   afsmc check SCENARIO.toml [--set K=V]...
 //   afsmc compare SCENARIO.toml --controllers afsmc,smc,... [--out DIR] [--set K=V]...
+//   afsmc schema [--format md|toml]
 //   afsmc trim [SCENARIO.toml] [--set K=V]...
 //   afsmc paper [--out DIR] [--no-figures]
 //   afsmc campaign SCENARIO.toml --runs N [--threads T] [--vary K=DIST]... [--set K=V]...
 //                  [--seed S] [--out DIR] [--keep-runs] [--no-figures]   (also under mpirun)
 // Exit status: 0 ok, 2 bad input, 3 a run diverged, 1 anything else (e.g. a file not writable);
 // campaign: 0 done (failed runs are counted, not fatal), 2 bad input, 130 interrupted.
+#include "afsmc_cli/cli.hpp"
+
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "afsmc/plant/trim.hpp"
-#include "afsmc/sim/remus_simulation.hpp"
+#include "afsmc/remus/assemble.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/comparison.hpp"
@@ -28,35 +33,14 @@
 #include "afsmc_io/scenario_file.hpp"
 #include "campaign_command.hpp"
 
+namespace afsmc::cli {
+
 namespace {
 
 namespace fs = std::filesystem;
-using afsmc::Scenario;
-using afsmc::sim::RemusSimulation;
 using afsmc::sim::RunStatus;
 
 constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3;
-
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-Scenario load(const fs::path& file, const std::vector<std::string>& sets) {
-  try {
-    return afsmc::io::load_scenario(file, sets);
-  } catch (const afsmc::io::ScenarioError& e) {
-    throw BadInput(e.what());
-  }
-}
-
-// Assembles the run; the core's own validation is the last line of defence.
-std::unique_ptr<RemusSimulation> assemble(const Scenario& s, const fs::path& file) {
-  try {
-    return std::make_unique<RemusSimulation>(s);
-  } catch (const afsmc::ParameterError& e) {
-    throw BadInput(fmt::format("{}: {}", file.string(), e.what()));
-  }
-}
 
 // Progress on stderr, only for runs that take longer than a second.
 struct Progress {
@@ -71,59 +55,83 @@ struct Progress {
     std::fprintf(stderr, "\r%s: %3.0f %%, %.0f s left ", label.c_str(), 100.0 * fraction, eta);
     shown = true;
   }
+  Progress() = default;
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
   ~Progress() {
     if (shown) std::fputc('\n', stderr);
   }
 };
 
+//! Finds one number of a law's report (e.g. "final_kappa"), at its top level.
+class ReportedNumber final : public ReportSink {
+ public:
+  explicit ReportedNumber(std::string_view key) : key_(key) {}
+  void number(std::string_view key, double value) override {
+    if (depth_ == 0 && key == key_) value_ = value;
+  }
+  void integer(std::string_view, std::int64_t) override {}
+  void boolean(std::string_view, bool) override {}
+  void text(std::string_view, std::string_view) override {}
+  void numbers(std::string_view, std::span<const double>) override {}
+  void begin_object(std::string_view) override { ++depth_; }
+  void end_object() override { --depth_; }
+  [[nodiscard]] double value() const noexcept { return value_; }
+
+ private:
+  std::string_view key_;
+  int depth_ = 0;
+  double value_ = std::numeric_limits<double>::quiet_NaN();
+};
+
 struct RunSummary {
   std::string name;
   RunStatus status;
-  afsmc::io::Acceptance acceptance;
-  afsmc::ChannelMetricsResult depth, heading;
-  double depth_kappa = 0, heading_kappa = 0;
+  io::Acceptance acceptance;
+  std::vector<ChannelMetricsResult> metrics;  // per channel
+  std::vector<double> final_kappa;            // per channel (NaN: not adaptive)
   fs::path dir;
-  std::vector<double> current;  // current_n, current_e, current_d columns, one after the other
+  std::vector<double> disturbance;  // the plant's disturbance columns, one after the other
 };
 
-double final_kappa(const afsmc::sim::ChannelLaw& law) {
-  if (const auto* a = std::get_if<afsmc::sim::AfsmcLaw>(&law)) return a->state.kappa_hat;
-  return std::nan("");
+std::string display_name(const Scenario& s, const fs::path& file) {
+  return s.name.empty() ? file.stem().string() : s.name;
 }
 
-RunSummary run_one(const Scenario& s, const fs::path& file, const fs::path& out, bool figures) {
-  auto sim = assemble(s, file);
+RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs::path& out,
+                   bool figures) {
+  const Scenario& s = read.scenario;
+  const std::unique_ptr<sim::Run> run = io::assemble(read);
   {
-    Progress progress{s.name.empty() ? file.stem().string() : s.name};
-    sim->run(progress);
+    Progress progress;
+    progress.label = display_name(s, file);
+    run->run([&](double f) { progress(f); });
   }
-  afsmc::io::write_run_outputs(out, *sim);
+  io::write_run_outputs(out, *run, s);
   if (figures) {
     // Columns that hold no value in this run (κ̂ of a non-adaptive controller) get no figure.
     std::vector<std::string> columns;
-    for (const auto& name : sim->trajectory().names()) {
-      const auto values = sim->trajectory().column(name);
+    for (const auto& name : run->trajectory().names()) {
+      const auto values = run->trajectory().column(name);
       if (std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
         columns.push_back(name);
     }
-    const auto report = afsmc::io::write_run_figures(out, columns, s.name);
+    const auto report = io::write_run_figures(out, columns, s.name);
     if (!report.message.empty()) std::fprintf(stderr, "%s\n", report.message.c_str());
   }
-  RunSummary r{s.name,
-               sim->status(),
-               afsmc::io::evaluate_acceptance(sim->trajectory(), s.vehicle.fin_limit_deg),
-               sim->depth_metrics(),
-               sim->heading_metrics(),
-               final_kappa(sim->depth_law()),
-               final_kappa(sim->heading_law()),
-               out,
-               {}};
-  for (const char* c : {"current_n", "current_e", "current_d"}) {
-    const auto column = sim->trajectory().column(c);
-    r.current.insert(r.current.end(), column.begin(), column.end());
+  RunSummary r{s.name, run->status(), io::evaluate_acceptance(*run), {}, {}, out, {}};
+  for (std::size_t c = 0; c < run->channel_count(); ++c) {
+    r.metrics.push_back(run->metrics(c));
+    ReportedNumber kappa("final_kappa");
+    run->report(c, kappa);
+    r.final_kappa.push_back(kappa.value());
+  }
+  for (const std::string& c : run->disturbance_columns()) {
+    const auto column = run->trajectory().column(c);
+    r.disturbance.insert(r.disturbance.end(), column.begin(), column.end());
   }
   std::printf("%s: %s at t = %.2f s%s%s; outputs in %s\n", file.string().c_str(),
-              afsmc::sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
+              sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
               r.status.reason.c_str(), out.string().c_str());
   return r;
 }
@@ -142,15 +150,16 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
       "variation [°/s] | final κ̂ pitch / yaw | passed |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : runs) {
-    const auto& a = r.acceptance;
+    const auto& depth = r.acceptance.channel("depth");
+    const auto& heading = r.acceptance.channel("heading");
     md += fmt::format(
         "| {} | {} | {} | {:+.3f} | {} | {:+.3f} | {:.2f} | {:.3f} | {:.3f} | {} / {} | {} |\n",
-        r.name, afsmc::sim::to_string(r.status.code), fmt_or_dash(a.depth_held_from_s, "{:.1f}"),
-        a.final_depth_error_m, fmt_or_dash(a.heading_held_from_s, "{:.1f}"),
-        a.final_heading_error_deg, a.max_abs_fin_deg, afsmc::rad2deg(r.depth.total_variation_rate),
-        afsmc::rad2deg(r.heading.total_variation_rate), fmt_or_dash(r.depth_kappa, "{:.3f}"),
-        fmt_or_dash(r.heading_kappa, "{:.3f}"),
-        a.passed() && r.status.code == RunStatus::Code::finished ? "yes" : "**no**");
+        r.name, sim::to_string(r.status.code), fmt_or_dash(depth.held_from_s, "{:.1f}"),
+        depth.final_error, fmt_or_dash(heading.held_from_s, "{:.1f}"), heading.final_error,
+        rad2deg(std::max(depth.max_abs_actuator, heading.max_abs_actuator)),
+        rad2deg(r.metrics[0].total_variation_rate), rad2deg(r.metrics[1].total_variation_rate),
+        fmt_or_dash(r.final_kappa[0], "{:.3f}"), fmt_or_dash(r.final_kappa[1], "{:.3f}"),
+        r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "yes" : "**no**");
   }
   md +=
       "\nEach case's folder holds trajectory.csv, metrics.json, scenario.resolved.toml and "
@@ -158,35 +167,49 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
   return md;
 }
 
-void print_trim(const Scenario& s, const fs::path& file) {
-  std::unique_ptr<afsmc::remus::Remus100> plant;
+void print_trim(const io::ReadScenario& read) {
+  const remus::RemusConfig& c = read.scenario.remus();
+  std::unique_ptr<remus::Remus100> plant;
   try {
-    plant = std::make_unique<afsmc::remus::Remus100>(afsmc::sim::vehicle_coefficients(s.vehicle),
-                                                     s.vehicle.fin_coefficient_factor);
-  } catch (const afsmc::ParameterError& e) {
-    throw BadInput(fmt::format("{}: {}", file.string(), e.what()));
+    plant = std::make_unique<remus::Remus100>(remus::coefficients(c.vehicle),
+                                              c.vehicle.fin_coefficient_factor);
+  } catch (const ParameterError& e) {
+    const std::string& p = e.parameter();
+    throw read.sources.error(p.starts_with("vehicle.") ? p : "vehicle.coefficients." + p,
+                             e.message());
   }
-  const auto t = afsmc::remus::solve_trim(*plant);
-  using I = afsmc::remus::StateIndex;
+  const auto t = remus::solve_trim(*plant);
+  using I = remus::StateIndex;
   const auto& x = t.state;
   std::printf("straight-and-level trim (%s after %d Newton iterations, residual %.1e)\n",
               t.converged ? "converged" : "NOT converged", t.iterations, t.residual);
   std::printf("  u     = %8.4f m/s\n  v     = %8.4f m/s\n  w     = %8.4f m/s\n", x[I::u], x[I::v],
               x[I::w]);
-  std::printf("  phi   = %8.3f deg\n  theta = %8.3f deg\n", afsmc::rad2deg(x[I::phi]),
-              afsmc::rad2deg(x[I::theta]));
-  const double limit = s.vehicle.fin_limit_deg;
-  const double ds = afsmc::rad2deg(t.fins[0]), dr = afsmc::rad2deg(t.fins[1]);
+  std::printf("  phi   = %8.3f deg\n  theta = %8.3f deg\n", rad2deg(x[I::phi]),
+              rad2deg(x[I::theta]));
+  const double limit = c.vehicle.fin_limit_deg;
+  const double ds = rad2deg(t.fins[0]), dr = rad2deg(t.fins[1]);
   std::printf("  delta_s = %8.3f deg (%.0f %% of the %.1f deg limit)\n", ds,
               100.0 * std::abs(ds) / limit, limit);
   std::printf("  delta_r = %8.3f deg (%.0f %% of the limit)\n", dr, 100.0 * std::abs(dr) / limit);
 }
 
-// "pid" flies both channels with pid; "smc/integral_smc" gives depth smc, heading integral_smc.
-std::pair<std::string, std::string> channel_controllers(const std::string& spec) {
-  const auto slash = spec.find('/');
-  if (slash == std::string::npos) return {spec, spec};
-  return {spec.substr(0, slash), spec.substr(slash + 1)};
+// "pid" flies every channel with pid; "smc/integral_smc" gives the first channel smc, the
+// second integral_smc.
+std::vector<std::string> channel_controllers(const std::string& spec, std::size_t channels) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0;;) {
+    const auto slash = spec.find('/', start);
+    out.push_back(spec.substr(start, slash - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  if (out.size() == 1) out.resize(channels, out.front());
+  if (out.size() != channels)
+    throw io::ScenarioError(
+        "--controllers " + spec, 0, 0, "--controllers",
+        fmt::format("names {} controllers for {} channels", out.size(), channels));
+  return out;
 }
 
 std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::string>& sets,
@@ -198,36 +221,48 @@ std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::str
     start = comma + 1;
   }
   if (specs.empty())
-    throw BadInput("--controllers: name at least one controller, e.g. afsmc,smc,pid");
-  std::vector<RunSummary> runs;
-  std::vector<afsmc::io::ComparisonEntry> entries;
-  std::string scenario_name;
+    throw io::ScenarioError("--controllers", 0, 0, "--controllers",
+                            "name at least one controller, e.g. afsmc,smc,pid");
+  // Every controller's scenario is read (and assembled) before the first run.
+  const io::ReadScenario base = io::read_scenario_file(file, sets);
+  std::vector<std::string> channels;
+  {
+    const auto run = io::assemble(base);
+    for (std::size_t c = 0; c < run->channel_count(); ++c)
+      channels.push_back(run->channel(c).name);
+  }
+  std::vector<io::ReadScenario> scenarios;
   for (const auto& spec : specs) {
-    const auto [depth, heading] = channel_controllers(spec);
     std::vector<std::string> s = sets;
-    s.push_back("depth.controller=" + depth);
-    s.push_back("heading.controller=" + heading);
-    const Scenario scenario = load(file, s);
-    scenario_name = scenario.name.empty() ? file.stem().string() : scenario.name;
-    std::string folder = spec;
+    const std::vector<std::string> laws = channel_controllers(spec, channels.size());
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      s.push_back(channels[c] + ".controller=" + laws[c]);
+    scenarios.push_back(io::read_scenario_file(file, s));
+    (void)io::assemble(scenarios.back());
+  }
+  const std::string scenario_name = display_name(base.scenario, file);
+  std::vector<RunSummary> runs;
+  std::vector<io::ComparisonEntry> entries;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    std::string folder = specs[i];
     std::replace(folder.begin(), folder.end(), '/', '_');
-    runs.push_back(run_one(scenario, file, out / folder, figures));
+    runs.push_back(run_one(scenarios[i], file, out / folder, figures));
     const RunSummary& r = runs.back();
     entries.push_back(
-        {spec, r.dir, afsmc::sim::to_string(r.status.code), r.depth, r.heading, r.acceptance});
-    if (runs.size() > 1 && runs.front().current.size() == r.current.size() &&
-        runs.front().current != r.current)
-      throw std::runtime_error("the current differs between controllers: the comparison is void");
+        {specs[i], r.dir, sim::to_string(r.status.code), r.metrics[0], r.metrics[1], r.acceptance});
+    if (runs.size() > 1 && runs.front().disturbance.size() == r.disturbance.size() &&
+        runs.front().disturbance != r.disturbance)
+      throw std::runtime_error(
+          "the disturbance differs between controllers: the comparison is void");
   }
-  afsmc::io::write_file_atomically(out / "comparison.csv", afsmc::io::comparison_csv(entries));
-  afsmc::io::write_file_atomically(out / "comparison.json",
-                                   afsmc::io::comparison_json(scenario_name, entries));
-  const std::string md = afsmc::io::comparison_markdown(scenario_name, entries);
-  afsmc::io::write_file_atomically(out / "comparison.md", md);
+  io::write_file_atomically(out / "comparison.csv", io::comparison_csv(entries));
+  io::write_file_atomically(out / "comparison.json", io::comparison_json(scenario_name, entries));
+  const std::string md = io::comparison_markdown(scenario_name, entries);
+  io::write_file_atomically(out / "comparison.md", md);
   if (figures) {
     const fs::path dir = out / "figures";
-    const auto report = afsmc::io::render_figure_scripts(
-        dir, afsmc::io::overlay_scripts(dir, scenario_name, entries));
+    const auto report =
+        io::render_figure_scripts(dir, io::overlay_scripts(dir, scenario_name, entries));
     if (!report.message.empty()) std::fprintf(stderr, "%s\n", report.message.c_str());
   }
   std::fputs(md.c_str(), stdout);
@@ -242,9 +277,10 @@ int exit_status(const std::vector<RunSummary>& runs) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"afsmc — adaptive fuzzy sliding mode control of the REMUS 100 AUV"};
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"afsmc — adaptive fuzzy sliding mode control of under-actuated systems"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("afsmc ") + AFSMC_VERSION);
 
   fs::path scenario_file, out_dir;
   std::vector<std::string> sets;
@@ -261,6 +297,14 @@ int main(int argc, char** argv) {
   check->add_option("scenario", scenario_file, "scenario file (TOML)")->required();
   check->add_option("--set", sets, "override a key (repeatable)");
 
+  std::string schema_format = "md";
+  auto* schema = app.add_subcommand("schema",
+                                    "print every scenario key: type, unit, default, "
+                                    "accepted values, meaning");
+  schema->add_option("--format", schema_format, "md (Markdown tables) or toml (annotated file)")
+      ->check(CLI::IsMember({"md", "toml"}))
+      ->capture_default_str();
+
   auto* trim = app.add_subcommand("trim", "straight-and-level trim of the scenario's vehicle");
   trim->add_option("scenario", scenario_file,
                    "scenario file (TOML); default: the canonical vehicle");
@@ -270,7 +314,7 @@ int main(int argc, char** argv) {
   auto* cmp = app.add_subcommand("compare", "fly several controllers on the same runs");
   cmp->add_option("scenario", scenario_file, "scenario file (TOML)")->required();
   cmp->add_option("--controllers", controllers,
-                  "comma-separated controllers; NAME for both channels or DEPTH/HEADING, e.g. "
+                  "comma-separated controllers; NAME for every channel or one per channel, e.g. "
                   "afsmc,smc,pid,smc/integral_smc")
       ->capture_default_str();
   cmp->add_option("--out", out_dir, "output directory (default: out/compare-<scenario name>)");
@@ -283,7 +327,7 @@ int main(int argc, char** argv) {
   paper->add_option("--scenarios", scenario_dir, "where the shipped scenarios are");
   paper->add_flag("--no-figures", no_figures, "write the data only");
 
-  afsmc::app::CampaignCommand campaign_args;
+  app::CampaignCommand campaign_args;
   auto* campaign = app.add_subcommand(
       "campaign", "Monte Carlo campaign: N runs of a scenario, values drawn, in parallel");
   campaign->add_option("scenario", campaign_args.options.scenario_file, "scenario file (TOML)")
@@ -317,28 +361,32 @@ int main(int argc, char** argv) {
 
   if (campaign->parsed()) {
     campaign_args.figures = !campaign_no_figures;
-    return afsmc::app::run_campaign_command(campaign_args);
+    return app::run_campaign_command(campaign_args);
   }
 
   try {
     if (check->parsed()) {
-      const Scenario s = load(scenario_file, sets);
-      (void)assemble(s, scenario_file);
-      std::fputs(afsmc::io::to_toml(s).c_str(), stdout);
+      const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
+      (void)io::assemble(s);
+      std::fputs(io::to_toml(s.scenario).c_str(), stdout);
+      return kOk;
+    }
+    if (schema->parsed()) {
+      std::fputs((schema_format == "toml" ? io::schema_toml() : io::schema_markdown()).c_str(),
+                 stdout);
       return kOk;
     }
     if (trim->parsed()) {
-      const Scenario s = scenario_file.empty() ? afsmc::io::parse_scenario("", "(defaults)", sets)
-                                               : load(scenario_file, sets);
-      print_trim(s, scenario_file);
+      const io::ReadScenario s = scenario_file.empty()
+                                     ? io::read_scenario("", "(defaults)", sets)
+                                     : io::read_scenario_file(scenario_file, sets);
+      print_trim(s);
       return kOk;
     }
     if (run->parsed()) {
-      const Scenario s = load(scenario_file, sets);
-      if (out_dir.empty())
-        out_dir = fs::path("out") / (s.name.empty() ? scenario_file.stem().string() : s.name);
-      const RunSummary r = run_one(s, scenario_file, out_dir, !no_figures);
-      return exit_status({r});
+      const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
+      if (out_dir.empty()) out_dir = fs::path("out") / display_name(s.scenario, scenario_file);
+      return exit_status({run_one(s, scenario_file, out_dir, !no_figures)});
     }
     if (cmp->parsed()) {
       if (out_dir.empty()) out_dir = fs::path("out") / ("compare-" + scenario_file.stem().string());
@@ -350,17 +398,14 @@ int main(int argc, char** argv) {
       for (const char* name :
            {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
         const fs::path file = scenario_dir / (std::string(name) + ".toml");
-        runs.push_back(run_one(load(file, {}), file, out_dir / name, !no_figures));
+        runs.push_back(run_one(io::read_scenario_file(file), file, out_dir / name, !no_figures));
       }
       const std::string md = summary_markdown(runs);
-      afsmc::io::write_file_atomically(out_dir / "summary.md", md);
+      io::write_file_atomically(out_dir / "summary.md", md);
       std::fputs(md.c_str(), stdout);
       return exit_status(runs);
     }
-  } catch (const afsmc::io::ScenarioError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
-  } catch (const BadInput& e) {
+  } catch (const io::ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
@@ -369,3 +414,5 @@ int main(int argc, char** argv) {
   }
   return kFailure;
 }
+
+}  // namespace afsmc::cli

@@ -6,7 +6,7 @@
 #include "afsmc/parameter_error.hpp"
 #include "afsmc/random.hpp"
 
-namespace afsmc::sim {
+namespace afsmc::remus {
 
 //! What the autopilots measure at each control period (SI units, radians).
 struct Measurement {
@@ -83,4 +83,4 @@ class SensorNoise {
   std::array<NormalGenerator, 5> generators_;
 };
 
-}  // namespace afsmc::sim
+}  // namespace afsmc::remus

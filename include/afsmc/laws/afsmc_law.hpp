@@ -1,0 +1,156 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "afsmc/control/afsmc_channel.hpp"
+#include "afsmc/laws/law.hpp"
+
+namespace afsmc {
+
+//! [CHANNEL.afsmc]: the adaptive fuzzy sliding mode law of Eqs. (40)–(56) as a scenario states
+//! it. Defaults: the paper's Section 5.1 (depth: α1 = 10, α2 = 8; a channel may change them).
+struct AfsmcConfig {
+  int rules = 6;
+  double s_max = 1.0;
+  std::vector<double> centres, widths;
+  std::vector<double> b0 = {-0.5, -0.25, -0.05, 0.05, 0.25, 0.5};
+  double alpha1 = 10.0;
+  double alpha2 = 8.0;
+  double kappa0 = 0.0;
+  double direction = 1.0;
+  double boundary_layer = 0.0;
+  double dead_zone = 0.0;
+  double b_min = -schema::kInf, b_max = schema::kInf, kappa_max = schema::kInf;
+  double leakage = 0.0;
+  bool freeze_on_saturation = false;
+
+  bool operator==(const AfsmcConfig&) const = default;
+};
+
+inline void describe(schema::Visitor& v, AfsmcConfig& a) {
+  using schema::Key;
+  schema::integer(v, "rules", a.rules, 1, kMaxRules,
+                  {"", {}, "rule count n_r (the paper: 6 singletons)"});
+  v.number("s_max", a.s_max,
+           {"unit of s", schema::kPositive,
+            "Gaussian centres evenly over [-s_max, s_max], widths = their spacing (Eq. (40))"});
+  v.numbers(
+      "centres", a.centres,
+      {"unit of s", schema::kAnyFinite, "explicit centres c_r (with widths; override s_max)"});
+  v.numbers("widths", a.widths,
+            {"unit of s", schema::kPositive, "explicit widths sigma_r, one per centre"});
+  v.numbers("b0", a.b0, {"unit of u", schema::kAnyFinite, "initial singletons B(0), one per rule"});
+  v.number("alpha1", a.alpha1, {"1/s", schema::kPositive, "singleton adaptation rate, Eq. (54)"});
+  v.number("alpha2", a.alpha2,
+           {"1/s", schema::kPositive, "switching-gain adaptation rate, Eq. (56)"});
+  v.number("kappa0", a.kappa0, {"unit of u", schema::kNonNegative, "initial switching gain"});
+  v.number("direction", a.direction,
+           {"", schema::in_closed(-1, 1), "control direction d = sgn(ds/du): 1 or -1"});
+  v.number("boundary_layer", a.boundary_layer,
+           {"unit of s", schema::kNonNegative, "Phi: sat(s/Phi) replaces sgn(s); 0 = sgn (paper)"});
+  v.number("dead_zone", a.dead_zone,
+           {"unit of s", schema::kNonNegative, "epsilon: no adaptation while |s| < epsilon"});
+  v.number("b_min", a.b_min, {"unit of u", schema::kExtended, "projection: lower bound of B"});
+  v.number("b_max", a.b_max, {"unit of u", schema::kExtended, "projection: upper bound of B"});
+  v.number("kappa_max", a.kappa_max,
+           {"unit of u", schema::kExtended, "projection: upper bound of kappa"});
+  v.number("leakage", a.leakage,
+           {"1/s", schema::kNonNegative, "sigma-modification towards B(0) and kappa0"});
+  v.boolean("freeze_on_saturation", a.freeze_on_saturation,
+            {"", {}, "no adaptation that pushes the command further into saturation"});
+  const auto n = static_cast<std::size_t>(a.rules);
+  v.check(a.direction == 1.0 || a.direction == -1.0, "direction",
+          "the control direction sgn(ds/du) must be 1 or -1");
+  v.check(a.b0.size() == n, "b0",
+          "needs one initial singleton per rule (" + std::to_string(a.b0.size()) +
+              " for rules = " + std::to_string(n) + ")");
+  v.check(a.centres.size() == a.widths.size() && (a.centres.empty() || a.centres.size() == n),
+          a.centres.empty() ? "widths" : "centres",
+          "centres and widths go together, one each per rule (rules = " + std::to_string(n) + ")");
+  v.check(!(a.b_min > a.b_max), "b_min", "must be <= b_max");
+  v.check(!(a.kappa_max < a.kappa0), "kappa_max", "must be >= kappa0");
+  for (std::size_t r = 0; r < a.b0.size(); ++r)
+    v.check(a.b0[r] >= a.b_min && a.b0[r] <= a.b_max, "b0",
+            "b0[" + std::to_string(r) + "] lies outside [b_min, b_max]");
+}
+
+//! AFSMC on the channel's sliding variable (Eqs. (49), (54)–(56); control/afsmc_channel.hpp).
+//! Logs the adapted singletons B̂ as b_SUFFIX_0 …; κ̂ goes into the channel's kappa column.
+class AfsmcLaw {
+ public:
+  using Config = AfsmcConfig;
+  static constexpr LawInfo info{"afsmc", LawKind::sliding,
+                                "adaptive fuzzy sliding mode control, Eqs. (40)-(56)"};
+
+  AfsmcLaw(const Config& c, const LawContext& context) {
+    params_.partition = c.centres.empty() ? GaussianPartition::evenly_spaced(c.rules, c.s_max)
+                                          : GaussianPartition{rules(c.centres, "centres"),
+                                                              rules(c.widths, "widths")};
+    params_.b0 = rules(c.b0, "b0");
+    params_.alpha1 = c.alpha1;
+    params_.alpha2 = c.alpha2;
+    params_.kappa0 = c.kappa0;
+    params_.direction = c.direction;
+    params_.u_max = context.u_max;
+    params_.boundary_layer = c.boundary_layer;
+    params_.dead_zone = c.dead_zone;
+    params_.b_min = c.b_min;
+    params_.b_max = c.b_max;
+    params_.kappa_max = c.kappa_max;
+    params_.leakage = c.leakage;
+    params_.freeze_on_saturation = c.freeze_on_saturation;
+    renamed("", {{"partition.centres", "centres"}, {"partition.widths", "widths"}},
+            [&] { params_.validate(); });
+    state_ = initial_state(params_);
+  }
+
+  LawOutput step(const LawInput& in, double Ts) noexcept {
+    const double kappa = state_.kappa_hat;
+    const AfsmcOutput out = afsmc::step(params_, state_, in.s, Ts);
+    return {out.u, out.u_unsaturated, kappa};
+  }
+
+  void columns(std::vector<std::string>& names, std::string_view suffix) const {
+    for (int i = 0; i < params_.rules(); ++i)
+      names.push_back("b_" + std::string(suffix) + "_" + std::to_string(i));
+  }
+  void log(double*& row) const noexcept {
+    for (Eigen::Index i = 0; i < state_.b_hat.size(); ++i)
+      *row++ = state_.b_hat[i];
+  }
+  void report(ReportSink& r) const {
+    r.integer("rules", params_.rules());
+    r.number("alpha1", params_.alpha1);
+    r.number("alpha2", params_.alpha2);
+    r.begin_object("robust");
+    r.number("boundary_layer", params_.boundary_layer);
+    r.number("dead_zone", params_.dead_zone);
+    r.number("b_min", params_.b_min);
+    r.number("b_max", params_.b_max);
+    r.number("kappa_max", params_.kappa_max);
+    r.number("leakage", params_.leakage);
+    r.boolean("freeze_on_saturation", params_.freeze_on_saturation);
+    r.end_object();
+    r.number("final_kappa", state_.kappa_hat);
+    r.numbers("final_b", {state_.b_hat.data(), static_cast<std::size_t>(state_.b_hat.size())});
+  }
+
+  [[nodiscard]] const AfsmcParameters& parameters() const noexcept { return params_; }
+  [[nodiscard]] const AfsmcState& state() const noexcept { return state_; }
+
+ private:
+  static RuleVector rules(const std::vector<double>& v, const char* name) {
+    require(v.size() <= static_cast<std::size_t>(kMaxRules), name,
+            "at most " + std::to_string(kMaxRules) + " rules");
+    RuleVector r(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      r[static_cast<Eigen::Index>(i)] = v[i];
+    return r;
+  }
+
+  AfsmcParameters params_;
+  AfsmcState state_;
+};
+
+}  // namespace afsmc

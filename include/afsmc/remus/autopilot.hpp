@@ -1,0 +1,53 @@
+#pragma once
+
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "afsmc/remus/depth_channel.hpp"
+#include "afsmc/remus/heading_channel.hpp"
+#include "afsmc/remus/vehicle.hpp"
+
+namespace afsmc::remus {
+
+//! The REMUS depth and heading autopilot (a sim::Autopilot of Vehicle): the two channels run
+//! independently each control period, on the same measurement.
+class Autopilot {
+ public:
+  Autopilot(DepthChannel depth, HeadingChannel heading)
+      : depth_(std::move(depth)), heading_(std::move(heading)) {}
+
+  FinVector step(double /*t*/, const Measurement& m, std::span<const ReferenceSample> r,
+                 double Ts) noexcept {
+    const LawOutput d = depth_.step(m, r[Vehicle::depth], Ts);
+    const LawOutput h = heading_.step(m, r[Vehicle::heading], Ts);
+    return {d.u, h.u};
+  }
+
+  void columns(std::vector<std::string>& names) const {
+    depth_.columns(names);
+    heading_.columns(names);
+  }
+  void log(double*& row) const noexcept {
+    depth_.log(row);
+    heading_.log(row);
+  }
+  void report(std::size_t channel, ReportSink& sink) const {
+    if (channel == Vehicle::depth)
+      depth_.report(sink);
+    else
+      heading_.report(sink);
+  }
+
+  [[nodiscard]] const DepthChannel& depth() const noexcept { return depth_; }
+  [[nodiscard]] const HeadingChannel& heading() const noexcept { return heading_; }
+
+ private:
+  DepthChannel depth_;
+  HeadingChannel heading_;
+};
+
+static_assert(sim::Autopilot<Autopilot, Vehicle>);
+
+}  // namespace afsmc::remus

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <variant>
+
+#include "afsmc/remus/config.hpp"
+#include "afsmc/schema/schema.hpp"
+#include "afsmc/sim/simulation_config.hpp"
+
+namespace afsmc {
+
+//! The plants a scenario can fly (`plant = "…"`).
+enum class PlantKind { remus100 };
+inline constexpr std::array kPlantKindValues{PlantKind::remus100};
+inline constexpr std::array<schema::Choice, 1> kPlantKindChoices{{
+    {"remus100", "the REMUS 100 AUV in depth and heading (Prestero 2001)"},
+}};
+inline constexpr schema::Choices<PlantKind> kPlantKinds{kPlantKindValues, kPlantKindChoices};
+
+//! The plant's own part of a scenario: one alternative per PlantKind, in its order.
+using PlantConfig = std::variant<remus::RemusConfig>;
+
+//! Everything one run needs, as a scenario file says it: plain values in the units their keys
+//! name; see the describe() of each part for the keys (docs/scenarios.md lists them all).
+struct Scenario {
+  std::string name;         //!< e.g. "paper-nominal"; names the output folder
+  std::string description;  //!< free text
+  PlantKind plant = PlantKind::remus100;
+  sim::SimulationConfig simulation;
+  PlantConfig config;  //!< the alternative of `plant`
+
+  [[nodiscard]] remus::RemusConfig& remus() { return std::get<remus::RemusConfig>(config); }
+  [[nodiscard]] const remus::RemusConfig& remus() const {
+    return std::get<remus::RemusConfig>(config);
+  }
+
+  bool operator==(const Scenario&) const = default;
+};
+
+inline void describe(schema::Visitor& v, Scenario& s) {
+  v.text("name", s.name, {"", {}, "the scenario's name (names the default output folder)"});
+  v.text("description", s.description, {"", {}, "free text"});
+  schema::choice(v, "plant", s.plant, kPlantKinds, {"", {}, "the plant flown"});
+  const auto index = static_cast<std::size_t>(s.plant);
+  if (s.config.index() != index) {  // the reader changed the plant: its defaults
+    switch (s.plant) {
+      case PlantKind::remus100:
+        s.config = remus::RemusConfig{};
+        break;
+    }
+  }
+  v.table("simulation", "timing and seed of the run",
+          [&](schema::Visitor& t) { describe(t, s.simulation); });
+  std::visit([&](auto& plant) { describe(v, plant); }, s.config);
+}
+
+}  // namespace afsmc

@@ -1,0 +1,216 @@
+#pragma once
+
+// clang-format off
+#include <boost/numeric/odeint.hpp>  // before its Eigen support
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+// clang-format on
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "afsmc/laws/law.hpp"
+#include "afsmc/reference/reference_signal.hpp"
+#include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/loop_timing.hpp"
+#include "afsmc/sim/run_status.hpp"
+#include "afsmc/sim/trajectory.hpp"
+
+namespace afsmc::sim {
+
+//! One channel of a plant, as the loop measures it: an output reached by one actuator, tracked
+//! against one reference.
+struct ChannelSpec {
+  std::string name;           //!< e.g. "depth"
+  std::string output;         //!< trajectory column of the true output, e.g. "z"
+  std::string reference;      //!< trajectory column of its reference, e.g. "z_ref"
+  std::string actuator;       //!< trajectory column of the actual actuator, e.g. "delta_s"
+  std::string unit;           //!< SI unit of the output: "m", "rad"
+  bool angle = false;         //!< errors through the smallest signed angle
+  double actuator_limit = 0;  //!< amplitude limit of the actuator (+inf: none)
+};
+
+//! A plant the loop can fly: its state (an Eigen fixed-size vector, integrated by Boost.Odeint),
+//! the command an autopilot gives it (held over a control period), the inputs its dynamics see
+//! over one integration step (actuator positions, disturbances), what it lets an autopilot
+//! measure, and its channels. `actuate(command, h)` advances the actuators and the disturbances
+//! over [t, t + h) and returns what the dynamics see there; `derivative` is const; `measure` may
+//! draw sensor noise; `log` writes the plant's columns (the true state), of which
+//! `disturbance_columns` names those that no controller can change (a comparison checks that
+//! they are equal across controllers). The step functions allocate nothing.
+template <class P>
+concept Plant = requires(P& p, const P& cp, const typename P::State& x, typename P::State& dx,
+                         const typename P::Command& u, const typename P::Inputs& in, double h,
+                         std::size_t c, double*& row, std::vector<std::string>& names) {
+  requires std::default_initializable<typename P::State>;
+  { P::channel_count } -> std::convertible_to<std::size_t>;
+  { cp.initial_state() } -> std::convertible_to<typename P::State>;
+  { p.actuate(u, h) }
+  noexcept->std::same_as<typename P::Inputs>;
+  { cp.derivative(x, in, dx) }
+  noexcept;
+  { p.measure(x) }
+  noexcept->std::same_as<typename P::Measurement>;
+  { cp.channel(c) } -> std::convertible_to<const ChannelSpec&>;
+  { cp.output(x, c) }
+  noexcept->std::same_as<double>;
+  { cp.actuator(c) }
+  noexcept->std::same_as<double>;
+  { cp.divergence(x) }
+  noexcept->std::same_as<const char*>;
+  cp.columns(names);
+  cp.disturbance_columns(names);
+  { cp.log(x, u, row) }
+  noexcept;
+};
+
+//! An autopilot for the plant P: at each sample t_k, from the measurement and the channels'
+//! references (value and the derivatives the laws use), the command for [t_k, t_k + Ts). Its own
+//! state lives in it; `log` writes its columns (what it computed at the last step); `report`
+//! writes channel c's law and final state (metrics.json). `step` allocates nothing.
+template <class A, class P>
+concept Autopilot = requires(A& a, const A& ca, const typename P::Measurement& m,
+                             std::span<const ReferenceSample> r, double t, double Ts, std::size_t c,
+                             double*& row, std::vector<std::string>& names, ReportSink& sink) {
+  { a.step(t, m, r, Ts) }
+  noexcept->std::same_as<typename P::Command>;
+  ca.columns(names);
+  { ca.log(row) }
+  noexcept;
+  ca.report(c, sink);
+};
+
+//! The sampled-data loop, written once for every plant (docs/architecture.md). Every control
+//! period Ts, at t_k = k·Ts: the references are evaluated, the plant is measured, the autopilot
+//! computes the command, the channels' metrics are updated with the true outputs and the actual
+//! actuators, and (every log period) a row is logged: t, the plant's columns, the references,
+//! the autopilot's columns. The command is then held (ZOH) over [t_k, t_k + Ts) while the plant
+//! is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and disturbances advancing
+//! every h. After the last step t_N = duration the final sample is logged and the run finishes;
+//! a non-finite state or the plant's own divergence check stops it. step() allocates nothing.
+template <Plant P, Autopilot<P> A>
+class SampledLoop {
+ public:
+  static constexpr std::size_t C = P::channel_count;
+  using State = typename P::State;
+  using References = std::array<ReferenceSignal, C>;
+
+  //! Throws ParameterError for channel metrics it cannot set up.
+  SampledLoop(P plant, A autopilot, References references, const LoopTiming& timing)
+      : plant_(std::move(plant)),
+        autopilot_(std::move(autopilot)),
+        references_(std::move(references)),
+        timing_(timing),
+        x_(plant_.initial_state()),
+        metrics_(make_metrics()) {
+    std::vector<std::string> names{"t"};
+    plant_.columns(names);
+    for (std::size_t c = 0; c < C; ++c)
+      names.push_back(plant_.channel(c).reference);
+    autopilot_.columns(names);
+    row_.assign(names.size(), 0.0);
+    trajectory_ = Trajectory(std::move(names),
+                             static_cast<std::size_t>(timing_.steps / timing_.log_every) + 2);
+  }
+
+  //! One control period (see the class comment). False once the run has finished or diverged.
+  bool step() noexcept {
+    if (status_.code != RunStatus::Code::running) return false;
+    const double t = static_cast<double>(k_) * timing_.Ts;
+    std::array<ReferenceSample, C> r;
+    for (std::size_t c = 0; c < C; ++c)
+      r[c] = sample(references_[c], t);
+    const auto measured = plant_.measure(x_);
+    const auto command = autopilot_.step(t, measured, r, timing_.Ts);
+    for (std::size_t c = 0; c < C; ++c)
+      metrics_[c].update(t, timing_.Ts, plant_.output(x_, c), r[c].value, plant_.actuator(c));
+    if (k_ % timing_.log_every == 0 || k_ == timing_.steps) log(t, command, r);
+
+    if (k_ == timing_.steps) {
+      status_ = {RunStatus::Code::finished, t, {}};
+      return false;
+    }
+    for (int j = 0; j < timing_.substeps; ++j) {
+      const auto inputs = plant_.actuate(command, timing_.h);
+      stepper_.do_step(
+          [&](const State& y, State& dydt, double) { plant_.derivative(y, inputs, dydt); }, x_,
+          t + j * timing_.h, timing_.h);
+    }
+    ++k_;
+    status_.t = static_cast<double>(k_) * timing_.Ts;
+    const char* why = x_.allFinite() ? plant_.divergence(x_) : "the state is not finite";
+    if (why != nullptr) status_ = {RunStatus::Code::diverged, status_.t, why};
+    return status_.code == RunStatus::Code::running;
+  }
+
+  //! Runs to the end; `progress(fraction)` is called about every 1 % of the run.
+  template <typename Progress>
+  void run(Progress&& progress) {
+    const std::int64_t every = std::max<std::int64_t>(1, timing_.steps / 100);
+    while (step())
+      if (k_ % every == 0) progress(static_cast<double>(k_) / static_cast<double>(timing_.steps));
+  }
+  void run() {
+    run([](double) {});
+  }
+
+  [[nodiscard]] const Trajectory& trajectory() const noexcept { return trajectory_; }
+  [[nodiscard]] const RunStatus& status() const noexcept { return status_; }
+  [[nodiscard]] const State& state() const noexcept { return x_; }
+  [[nodiscard]] const P& plant() const noexcept { return plant_; }
+  [[nodiscard]] const A& autopilot() const noexcept { return autopilot_; }
+  [[nodiscard]] const References& references() const noexcept { return references_; }
+  [[nodiscard]] const LoopTiming& timing() const noexcept { return timing_; }
+  [[nodiscard]] ChannelMetricsResult metrics(std::size_t c) const noexcept {
+    return metrics_[c].result();
+  }
+
+ private:
+  std::array<ChannelMetrics, C> make_metrics() const {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<ChannelMetrics, C>{ChannelMetrics(metrics_config(I))...};
+    }
+    (std::make_index_sequence<C>{});
+  }
+
+  // The step a channel's metrics are measured against: from its initial output to the value
+  // of its reference at the end of the run.
+  ChannelMetricsConfig metrics_config(std::size_t c) const {
+    const ChannelSpec& spec = plant_.channel(c);
+    return {plant_.output(x_, c), sample(references_[c], timing_.duration).value,
+            timing_.duration,     0.02,
+            spec.angle,           spec.actuator_limit};
+  }
+
+  void log(double t, const typename P::Command& command,
+           const std::array<ReferenceSample, C>& r) noexcept {
+    double* row = row_.data();
+    *row++ = t;
+    plant_.log(x_, command, row);
+    for (std::size_t c = 0; c < C; ++c)
+      *row++ = r[c].value;
+    autopilot_.log(row);
+    (void)trajectory_.append_row(row_);
+  }
+
+  P plant_;
+  A autopilot_;
+  References references_;
+  LoopTiming timing_;
+  State x_;
+  std::array<ChannelMetrics, C> metrics_;
+  boost::numeric::odeint::runge_kutta4<State, double, State, double,
+                                       boost::numeric::odeint::vector_space_algebra>
+      stepper_;
+  std::int64_t k_ = 0;
+  RunStatus status_;
+  std::vector<double> row_;
+  Trajectory trajectory_;
+};
+
+}  // namespace afsmc::sim
