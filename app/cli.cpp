@@ -130,9 +130,16 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
     const auto column = run->trajectory().column(c);
     r.disturbance.insert(r.disturbance.end(), column.begin(), column.end());
   }
-  std::printf("%s: %s at t = %.2f s%s%s; outputs in %s\n", file.string().c_str(),
-              sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
-              r.status.reason.c_str(), out.string().c_str());
+  std::string verdict;
+  for (const io::ChannelAcceptance& c : r.acceptance.channels)
+    verdict += fmt::format("{}{} {}", verdict.empty() ? "" : ", ", c.name,
+                           c.passed ? "held" : "NOT held");
+  std::printf("%s: %s at t = %.2f s%s%s; acceptance %s (%s); outputs in %s\n",
+              file.string().c_str(), sim::to_string(r.status.code), r.status.t,
+              r.status.reason.empty() ? "" : ": ", r.status.reason.c_str(),
+              r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "passed"
+                                                                                 : "FAILED",
+              verdict.c_str(), out.string().c_str());
   return r;
 }
 

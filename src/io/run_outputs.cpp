@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
@@ -100,6 +101,26 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
   top.text("status_reason", status.reason);
   top.number("end_time_s", status.t);
   top.integer("seed", s.simulation.seed);
+  const Acceptance a = evaluate_acceptance(run);
+  std::string acceptance = "{";
+  {
+    JsonMembers j(acceptance, 0);
+    j.boolean("passed", a.passed() && status.code == sim::RunStatus::Code::finished);
+    j.number("settle_s", a.settle_s);
+    j.boolean("finite", a.finite);
+    for (const ChannelAcceptance& c : a.channels) {
+      j.begin_object(c.name);
+      j.boolean("passed", c.passed);
+      j.text("unit", c.unit);
+      j.number("tolerance", c.tolerance);
+      j.number("held_from_s", c.held_from_s);
+      j.number("final_error", c.final_error);
+      j.number("max_settled_error", c.max_settled_error);
+      j.number("max_abs_actuator", c.max_abs_actuator);
+      j.end_object();
+    }
+  }
+  top.member("acceptance", acceptance + "}");
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
     std::string channel;
     channel_json(channel, run, c);

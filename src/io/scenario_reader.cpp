@@ -251,9 +251,10 @@ class TomlReader final : public schema::Visitor {
       const toml::node& e = *a->get(i);
       const std::string name = fmt::format("{}[{}]", key, i);
       const toml::array* pair = e.as_array();
+      const Source at = source_of(e.source(), reading_.file);
       if (pair == nullptr || pair->size() != 2)
-        fail_at(source_of(e.source(), reading_.file), full(name),
-                fmt::format("expected a pair [a, b], got {}", type_name(e)));
+        fail_at(at, full(name), fmt::format("expected a pair [a, b], got {}", type_name(e)));
+      reading_.sources->keys[full(name)] = at;
       out.emplace_back(element(*pair->get(0), name + "[0]", first),
                        element(*pair->get(1), name + "[1]", meta.bound));
     }

@@ -35,7 +35,7 @@ std::string toml_pairs(const std::vector<std::pair<double, double>>& v) {
 }
 
 std::string bound_text(const schema::Bound& b) {
-  const auto n = [](double x) { return toml_number(x); };
+  const auto n = [](double x) { return schema::shortest(x); };
   const bool lo = std::isfinite(b.lo), hi = std::isfinite(b.hi);
   std::string text;
   if (lo && hi)
@@ -46,8 +46,8 @@ std::string bound_text(const schema::Bound& b) {
   else if (hi)
     text = fmt::format("{} {}", b.hi_open ? "<" : "<=", n(b.hi));
   else
-    text = "finite";
-  if (b.infinity_allowed) text += lo || hi ? ", or inf" : ", or ±inf";
+    text = b.infinity_allowed ? "any number" : "finite";
+  if (b.infinity_allowed) text += lo || hi ? ", or inf" : " or ±inf";
   return text;
 }
 
@@ -225,13 +225,15 @@ class DocCollector final : public schema::Visitor {
     row(key, "table of numbers", meta, values.empty() ? "{}" : "…",
         fmt::format("{} names, each {}", names.size(), bound_text(meta.bound)));
   }
+  // A sub-table's section says under which condition it exists; its rows then say only what
+  // holds within it.
   void table(std::string_view key, std::string_view doc, const Body& body) override {
-    DocCollector sub(sections_, add(key, doc), condition_);
+    DocCollector sub(sections_, add(key, doc));
     body(sub);
   }
   void optional_table(std::string_view key, bool& /*present*/, std::string_view doc,
                       const Body& body) override {
-    DocCollector sub(sections_, add(key, std::string(doc) + " (optional table)"), condition_);
+    DocCollector sub(sections_, add(key, std::string(doc) + "; an optional table"));
     body(sub);
   }
   void when(bool /*active*/, std::string_view condition,
@@ -247,7 +249,7 @@ class DocCollector final : public schema::Visitor {
   std::size_t add(std::string_view key, std::string_view doc) {
     const std::string& parent = sections_[section_].path;
     std::string d(doc);
-    if (!condition_.empty()) d += fmt::format(" (only when {})", condition_);
+    if (!condition_.empty()) d += fmt::format("; only when {}", condition_);
     sections_.push_back(
         {parent.empty() ? std::string(key) : parent + "." + std::string(key), d, {}});
     return sections_.size() - 1;

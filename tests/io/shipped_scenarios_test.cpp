@@ -84,7 +84,7 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenarios,
                          ::testing::Values("paper-nominal", "paper-disturbed", "robust-nominal",
-                                           "robust-disturbed"),
+                                           "robust-disturbed", "depth-profile"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)

@@ -161,6 +161,8 @@ inline void describe(schema::Visitor& v, ReferenceConfig& r, const ReferenceUnit
     if (r.kind == ReferenceKind::shaped_step && base == "points") key = "time_s";
     if (base == "rate" || base == "max_rate") key = detail::reference_key(base, u.rate);
     if (base == "max_accel") key = detail::reference_key(base, u.accel);
+    if (key != "time_s" && p.size() > base.size() && p[base.size()] == '[')
+      key += p.substr(base.size(), p.find(']') + 1 - base.size());  // the point's index
     throw ParameterError(key, e.message() + (key == p ? "" : " (" + p + ")"));
   }
   return signal;

@@ -35,7 +35,8 @@ namespace afsmc {
 }
 
 //! The candidate closest to `name` if it is plausibly a typo of it (at most 2 edits, or a third
-//! of the name's length), else "". `candidates` is any range of things convertible to
+//! of the name's length), else the one candidate that `name` begins (at least 3 letters), else
+//! "". `candidates` is any range of things convertible to
 //! std::string_view; `project` maps an element to its name.
 template <typename Range, typename Project>
 [[nodiscard]] std::string did_you_mean(std::string_view name, const Range& candidates,
@@ -51,7 +52,20 @@ template <typename Range, typename Project>
     }
   }
   const std::size_t allowed = std::max<std::size_t>(2, name.size() / 3);
-  return best_distance <= allowed ? std::string(best) : std::string();
+  if (best_distance <= allowed) return std::string(best);
+  // A name that is the start of exactly one candidate ("shaped" for "shaped_step").
+  std::string_view prefixed;
+  int matches = 0;
+  if (name.size() >= 3) {
+    for (const auto& candidate : candidates) {
+      const std::string_view c = project(candidate);
+      if (c.size() > name.size() && edit_distance(c.substr(0, name.size()), name) == 0) {
+        prefixed = c;
+        ++matches;
+      }
+    }
+  }
+  return matches == 1 ? std::string(prefixed) : std::string();
 }
 
 template <typename Range>
