@@ -59,6 +59,7 @@ set_target_properties(afsmc_core PROPERTIES EXPORT_NAME core)
 find_package(Boost 1.74 REQUIRED)
 add_library(afsmc_sim INTERFACE)
 add_library(afsmc::sim ALIAS afsmc_sim)
+set_target_properties(afsmc_sim PROPERTIES EXPORT_NAME sim)
 target_link_libraries(afsmc_sim INTERFACE afsmc::core Boost::headers)
 
 add_subdirectory(src)
@@ -79,10 +80,16 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# The core (header-only), the simulator (header-only), and the io and cli libraries with their
+# headers: a program of its own (its own laws, its own plant) builds on all of them
+# (examples/02_custom_law.cpp, tests/install_consumer).
 install(DIRECTORY include/afsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS afsmc_core EXPORT afsmcTargets)
+install(DIRECTORY src/io/afsmc_io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY app/afsmc_cli DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS afsmc_core afsmc_sim afsmc_io afsmc_cli EXPORT afsmcTargets)
 set(AFSMC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/afsmc)
 install(EXPORT afsmcTargets NAMESPACE afsmc:: DESTINATION ${AFSMC_CMAKE_DIR})
+set(AFSMC_INSTALLED_WITH_MPI ${AFSMC_WITH_MPI})
 configure_package_config_file(cmake/afsmcConfig.cmake.in ${PROJECT_BINARY_DIR}/afsmcConfig.cmake
                               INSTALL_DESTINATION ${AFSMC_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/afsmcConfigVersion.cmake

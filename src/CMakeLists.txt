@@ -1,11 +1,15 @@
 # afsmc::io — scenario files, output writers and figures (files, TOML, processes live here,
-# never in the core).
+# never in the core). Its headers (afsmc_io/) need only the core; fmt, toml++ and oneTBB stay
+# inside.
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)  # campaigns: tbb::parallel_for over runs
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(afsmc_io STATIC ${io_sources})
 add_library(afsmc::io ALIAS afsmc_io)
-target_include_directories(afsmc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
-target_link_libraries(afsmc_io PUBLIC afsmc::sim tomlplusplus::tomlplusplus fmt::fmt
-                               PRIVATE TBB::tbb afsmc_build_flags)
+set_target_properties(afsmc_io PROPERTIES EXPORT_NAME io)
+target_include_directories(afsmc_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
+                                           $<INSTALL_INTERFACE:include>)
+target_link_libraries(afsmc_io PUBLIC afsmc::sim
+                               PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb
+                                       $<BUILD_INTERFACE:afsmc_build_flags>)

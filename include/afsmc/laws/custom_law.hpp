@@ -54,6 +54,14 @@ class AnyLawConfig {
   [[nodiscard]] virtual std::unique_ptr<AnyLaw> make(const LawContext& context) const = 0;
 };
 
+namespace detail {
+//! describe(v, c) found by argument-dependent lookup (a user's Config lives in their namespace).
+template <class Config>
+void describe_config(schema::Visitor& v, Config& c) {
+  describe(v, c);
+}
+}  // namespace detail
+
 template <ChannelLawType L>
 class AnyLawConfigModel final : public AnyLawConfig {
  public:
@@ -67,14 +75,13 @@ class AnyLawConfigModel final : public AnyLawConfig {
     const auto* o = dynamic_cast<const AnyLawConfigModel*>(&other);
     return o != nullptr && o->config_ == config_;
   }
-  void describe(schema::Visitor& v) override { afsmc_describe(v, config_); }
+  void describe(schema::Visitor& v) override { detail::describe_config(v, config_); }
   [[nodiscard]] std::unique_ptr<AnyLaw> make(const LawContext& context) const override {
     return std::make_unique<AnyLawModel<L>>(config_, context);
   }
   [[nodiscard]] typename L::Config& config() noexcept { return config_; }
 
  private:
-  static void afsmc_describe(schema::Visitor& v, typename L::Config& c) { describe(v, c); }
   typename L::Config config_;
 };
 

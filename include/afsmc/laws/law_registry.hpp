@@ -32,7 +32,9 @@ class LawRegistry {
     for (const auto& e : entries_)
       if (e.info->name == name)
         throw std::invalid_argument("a law named '" + std::string(name) + "' already exists");
-    entries_.push_back({&L::info, [] { return std::make_unique<AnyLawConfigModel<L>>(); }});
+    entries_.push_back({&L::info, []() -> std::unique_ptr<AnyLawConfig> {
+                          return std::make_unique<AnyLawConfigModel<L>>();
+                        }});
   }
 
   struct Entry {
