@@ -31,6 +31,7 @@
 #include "afsmc_io/figures.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "afsmc_io/text_format.hpp"
 #include "campaign_command.hpp"
 
 namespace afsmc::cli {
@@ -132,14 +133,14 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
   }
   std::string verdict;
   for (const io::ChannelAcceptance& c : r.acceptance.channels)
-    verdict += fmt::format("{}{} {}", verdict.empty() ? "" : ", ", c.name,
-                           c.passed ? "held" : "NOT held");
-  std::printf("%s: %s at t = %.2f s%s%s; acceptance %s (%s); outputs in %s\n",
-              file.string().c_str(), sim::to_string(r.status.code), r.status.t,
-              r.status.reason.empty() ? "" : ": ", r.status.reason.c_str(),
-              r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "passed"
-                                                                                 : "FAILED",
-              verdict.c_str(), out.string().c_str());
+    verdict +=
+        fmt::format("{}{} {}", verdict.empty() ? "" : ", ", c.name, c.passed ? "held" : "NOT held");
+  std::printf(
+      "%s: %s at t = %.2f s%s%s; acceptance %s (%s); outputs in %s\n", file.string().c_str(),
+      sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
+      r.status.reason.c_str(),
+      r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "passed" : "FAILED",
+      verdict.c_str(), out.string().c_str());
   return r;
 }
 
@@ -204,13 +205,7 @@ void print_trim(const io::ReadScenario& read) {
 // "pid" flies every channel with pid; "smc/integral_smc" gives the first channel smc, the
 // second integral_smc.
 std::vector<std::string> channel_controllers(const std::string& spec, std::size_t channels) {
-  std::vector<std::string> out;
-  for (std::size_t start = 0;;) {
-    const auto slash = spec.find('/', start);
-    out.push_back(spec.substr(start, slash - start));
-    if (slash == std::string::npos) break;
-    start = slash + 1;
-  }
+  std::vector<std::string> out = io::split(spec, '/');
   if (out.size() == 1) out.resize(channels, out.front());
   if (out.size() != channels)
     throw io::ScenarioError(
@@ -222,11 +217,8 @@ std::vector<std::string> channel_controllers(const std::string& spec, std::size_
 std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::string>& sets,
                                 const std::string& list, const fs::path& out, bool figures) {
   std::vector<std::string> specs;
-  for (std::size_t start = 0; start <= list.size();) {
-    const auto comma = std::min(list.find(',', start), list.size());
-    if (comma > start) specs.push_back(list.substr(start, comma - start));
-    start = comma + 1;
-  }
+  for (std::string& spec : io::split(list, ','))
+    if (!spec.empty()) specs.push_back(std::move(spec));
   if (specs.empty())
     throw io::ScenarioError("--controllers", 0, 0, "--controllers",
                             "name at least one controller, e.g. afsmc,smc,pid");

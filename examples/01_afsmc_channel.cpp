@@ -16,7 +16,7 @@ int run() {
   p.alpha1 = 10.0;                              // Eq. (54)
   p.alpha2 = 8.0;                               // Eq. (56)
   p.direction = 1.0;                            // d = sgn(∂ṡ/∂u)
-  p.boundary_layer = 0.02;                      // a robust option (DESIGN.md §3.3)
+  p.boundary_layer = 0.02;                      // a robust option (docs/design.md §3.3)
   p.validate();
 
   afsmc::AfsmcState x = afsmc::initial_state(p);

@@ -81,10 +81,19 @@ class SuperTwistingLaw {
 
 }  // namespace user
 
-int main(int argc, char** argv) {
-  afsmc::register_law<user::SuperTwistingLaw>();  // the one line
-  if (argc > 1) return afsmc::cli::run_command_line(argc, argv);
+int fly_the_example();
 
+int main(int argc, char** argv) {
+  try {
+    afsmc::register_law<user::SuperTwistingLaw>();  // the one line
+    return argc > 1 ? afsmc::cli::run_command_line(argc, argv) : fly_the_example();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
+
+int fly_the_example() {
   // Section 5.1 of the paper (5° initial roll, z_d = 10 m, ψ_d = 30°), the depth channel with
   // the user's law and the robust presets' outer-loop options, the heading with AFSMC.
   const char* scenario = R"(

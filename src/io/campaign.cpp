@@ -12,18 +12,11 @@
 #include "afsmc_io/campaign_seeds.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "afsmc_io/text_format.hpp"
 
 namespace afsmc::io {
 
 namespace {
-
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), 0, 0, "(file)", "cannot open the scenario file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
 
 std::string key_of(const std::string& assignment) {
   return assignment.substr(0, assignment.find('='));
@@ -66,7 +59,7 @@ Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
         throw CampaignError(fmt::format("--vary {}: the key is also given by --set {}", key, s));
   }
 
-  text_ = read_file(options_.scenario_file);
+  text_ = read_text_file(options_.scenario_file.string());
   const std::string source = options_.scenario_file.string();
   const ReadScenario base = read_scenario(text_, source, options_.sets);  // ScenarioError: exit 2
   base_ = base.scenario;

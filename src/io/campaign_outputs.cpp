@@ -27,20 +27,6 @@ std::string csv_field(std::string_view s) {
   return out + "\"";
 }
 
-//! Markdown table cells: pipes escaped, line breaks flattened.
-std::string md_text(std::string_view s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '|')
-      out += "\\|";
-    else if (c == '\n' || c == '\r')
-      out += ' ';
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::vector<const RunRecord*> sorted_completed(std::span<const RunRecord> records) {
   std::vector<const RunRecord*> out;
   for (const RunRecord& r : records)
@@ -153,7 +139,7 @@ std::string summary_json(const Campaign& campaign, std::span<const RunRecord> re
 std::string summary_markdown(const Campaign& campaign, std::span<const RunRecord> records,
                              const CampaignSummary& summary, const CampaignExecution& execution) {
   const CampaignOptions& o = campaign.options();
-  std::string md = fmt::format("# afsmc campaign: {}\n\n", md_text(campaign.name()));
+  std::string md = fmt::format("# afsmc campaign: {}\n\n", md_cell(campaign.name()));
   if (execution.interrupted)
     md += fmt::format(
         "**Interrupted** (SIGINT): {} of {} runs completed; the tables cover those.\n\n",
@@ -165,7 +151,7 @@ std::string summary_markdown(const Campaign& campaign, std::span<const RunRecord
       o.scenario_file.string(), o.runs, summary.completed, campaign.seed(), execution.threads,
       execution.processes, execution.wall_time_s);
   for (const std::string& s : o.sets)
-    md += fmt::format("- `--set {}`\n", md_text(s));
+    md += fmt::format("- `--set {}`\n", md_cell(s));
   if (!campaign.vary().empty()) {
     md +=
         "\n| varied key | distribution | drawn mean | std | min | max "
@@ -205,7 +191,7 @@ std::string summary_markdown(const Campaign& campaign, std::span<const RunRecord
     constexpr std::size_t kListed = 50;
     for (std::size_t i = 0; i < std::min(failures.size(), kListed); ++i)
       md += fmt::format("| {} | {} | {} | {} |\n", failures[i]->index, failures[i]->seed,
-                        to_string(failures[i]->outcome), md_text(failures[i]->reason));
+                        to_string(failures[i]->outcome), md_cell(failures[i]->reason));
     if (failures.size() > kListed)
       md += fmt::format("\n… and {} more: see runs.csv.\n", failures.size() - kListed);
   }

@@ -6,9 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "afsmc/make_run.hpp"
 #include "afsmc/text/did_you_mean.hpp"
@@ -436,13 +434,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
     fail_set(assignment, "expected KEY=VALUE, e.g. depth.k1=0.2");
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const auto dot = key.find('.', start);
-    parts.push_back(key.substr(start, dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
+  const std::vector<std::string> parts = split(key, '.');
   for (const auto& p : parts)
     if (p.empty()) fail_set(key, "empty key segment");
   toml::table* table = &root;
@@ -464,14 +456,6 @@ void apply_override(toml::table& root, const std::string& assignment) {
     parsed.insert_or_assign("value", value);
   }
   table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), 0, 0, "(file)", "cannot open the scenario file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 }  // namespace
@@ -501,7 +485,7 @@ ReadScenario read_scenario(std::string_view text, std::string_view source,
 
 ReadScenario read_scenario_file(const std::filesystem::path& file,
                                 const std::vector<std::string>& overrides) {
-  return read_scenario(read_text(file), file.string(), overrides);
+  return read_scenario(read_text_file(file.string()), file.string(), overrides);
 }
 
 Scenario load_scenario(const std::filesystem::path& file,

@@ -268,17 +268,6 @@ class DocCollector final : public schema::Visitor {
   std::string condition_;
 };
 
-std::string md_cell(std::string s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '|')
-      out += "\\|";
-    else
-      out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string to_toml(const Scenario& scenario) {

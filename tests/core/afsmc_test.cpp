@@ -1,4 +1,4 @@
-// The AFSMC channel law (DESIGN.md §3.2, Eqs. (49), (54)–(56)) and its Lyapunov function (57),
+// The AFSMC channel law (docs/design.md §3.2, Eqs. (49), (54)–(56)) and its Lyapunov function (57),
 // on an error-dynamics plant where everything is known: ṡ = β·(u − b*ᵀw(s) − ξ(t)).
 #include <gtest/gtest.h>
 
@@ -46,7 +46,7 @@ struct ErrorPlant {
   }
 };
 
-// V of Eq. (57) with the signs of DESIGN.md §3.2 (κ = sup|ξ|).
+// V of Eq. (57) with the signs of docs/design.md §3.2 (κ = sup|ξ|).
 double lyapunov(const ErrorPlant& plant, const AfsmcParameters& p, const AfsmcState& x, double s) {
   const double kappa = plant.xi_amplitude;
   const RuleVector b_tilde = plant.b_star - x.b_hat;
@@ -111,7 +111,7 @@ TEST_P(LyapunovSign, VIsNonIncreasingAndSConverges) {
   EXPECT_LE(r.max_excess, 1e-12);
   EXPECT_LT(r.v_final, r.v0);
   EXPECT_LT(std::abs(r.s_final), 5e-3);
-  // V̇ = −βsξ − |β||s|κ (DESIGN.md §3.2), measured along the loop where s keeps its sign. The
+  // V̇ = −βsξ − |β||s|κ (docs/design.md §3.2), measured along the loop where s keeps its sign. The
   // sampled law holds s_k over a period, so the terms that cancel exactly in continuous time
   // (β·s·b̃ᵀw from the plant and from Eq. (54)) leave an O(Ts) residue: it must vanish with Ts.
   EXPECT_GT(r.compared, 100);

@@ -19,7 +19,7 @@ using afsmc::remus::ReducedPitchModel;
 TEST(ReducedPitchModel, FinSignAndStructure) {
   const ReducedPitchModel model({}, 1.54);
   EXPECT_LT(model.g52(), 0.0);  // +δs: nose down (Prestero's signs)
-  // ∂ṡ_p/∂δs = −g52 > 0: the control direction is d = +1 (DESIGN.md §5).
+  // ∂ṡ_p/∂δs = −g52 > 0: the control direction is d = +1 (docs/design.md §5).
   const auto x = model.derivative({3.0, 0.1, 0.0}, 0.0);
   EXPECT_DOUBLE_EQ(x[0], -1.54 * 0.1);  // ż = −u0·θ
   EXPECT_EQ(x[1], 0.0);                 // θ̇ = q

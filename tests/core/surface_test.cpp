@@ -149,7 +149,7 @@ TEST(RemusSurfaces, YawErrorWrapsHeading) {
 }
 
 TEST(RemusSurfaces, PitchSurfaceSteadyStateIsNoseDownWhenShallow) {
-  // DESIGN.md §3.1: s_p = 0 with q = 0 ⇒ θ = −k1·k2·z̃/(k2 + k1·u0) < 0 for z < z_d.
+  // docs/design.md §3.1: s_p = 0 with q = 0 ⇒ θ = −k1·k2·z̃/(k2 + k1·u0) < 0 for z < z_d.
   const double k1 = 0.15, k2 = 1.0, u0 = 1.54;
   const LinearSurface s = afsmc::pitch_surface(k1, k2, u0);
   const double z = 4.0, z_d = 10.0;

@@ -1,4 +1,4 @@
-// The baselines of DESIGN.md §3.4 (docs/baselines.md) flown on the shipped paper cases through
+// The baselines of docs/design.md §3.4 (docs/baselines.md) flown on the shipped paper cases through
 // --set-style overrides: what each achieves against the paper-reproduction acceptance (depth
 // ±0.5 m and heading ±1° held to the end, fins within their limit), and the documented reason
 // where it does not.

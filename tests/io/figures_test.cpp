@@ -223,7 +223,7 @@ TEST(FigureScripts, TitleQuotesAndLineBreaksAreMadeHarmless) {
 TEST(WriteRunFigures, MakesEveryFigureAsPngAndSvg) {
   const fs::path dir = make_run_dir("all", all_columns());
   const FigureReport report = write_run_figures(dir, all_columns(), "REMUS 100 'paper' run");
-  ASSERT_TRUE(report.gnuplot_found) << "gnuplot (gnuplot-nox) is a dependency, DESIGN.md §6";
+  ASSERT_TRUE(report.gnuplot_found) << "gnuplot (gnuplot-nox) is a dependency, docs/design.md §6";
   EXPECT_TRUE(report.failed.empty()) << report.message;
   EXPECT_EQ(report.scripts.size(), kAllFigures.size());
   EXPECT_EQ(report.images.size(), 2 * kAllFigures.size());

@@ -1,4 +1,4 @@
-// Pure law vs the robust modifications of DESIGN.md §3.3 on the shipped paper cases: the
+// Pure law vs the robust modifications of docs/design.md §3.3 on the shipped paper cases: the
 // boundary layer lowers the chattering index on the same run, and over an hour of noisy
 // measurements the pure law's κ̂ keeps growing while the dead-zone variant's stays bounded.
 #include <gtest/gtest.h>

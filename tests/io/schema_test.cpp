@@ -82,9 +82,9 @@ TEST(Schema, WhatOnlyTheCoreRejectsIsNamedAtItsSourceToo) {
   EXPECT_EQ(e.line(), 2);
   EXPECT_GT(e.column(), 0);
   // The fin limit is the actuator limit of every law: a fixed command beyond it.
-  const ScenarioError f =
-      rejection("[vehicle]\nfin_limit_deg = 10\n[heading]\ncontroller = \"fixed\"\n"
-                "[heading.fixed]\ndeflection_deg = 12\n");
+  const ScenarioError f = rejection(
+      "[vehicle]\nfin_limit_deg = 10\n[heading]\ncontroller = \"fixed\"\n"
+      "[heading.fixed]\ndeflection_deg = 12\n");
   EXPECT_EQ(f.key(), "heading.fixed.deflection_deg");
   EXPECT_EQ(f.line(), 6);
 }
@@ -93,7 +93,8 @@ TEST(Schema, AKeyOfAnotherConditionSaysWhereItBelongs) {
   const ScenarioError e = rejection("[current]\nmodel = \"none\"\nspeed_mps = 0.5\n");
   EXPECT_EQ(e.key(), "current.speed_mps");
   EXPECT_NE(e.message().find("only when model = \"constant\""), std::string::npos) << e.what();
-  const ScenarioError r = rejection("[depth]\nreference_m = 5\n[depth.reference]\nkind = \"ramp\"\n");
+  const ScenarioError r =
+      rejection("[depth]\nreference_m = 5\n[depth.reference]\nkind = \"ramp\"\n");
   EXPECT_EQ(r.key(), "depth.reference_m");
   EXPECT_NE(r.message().find("without a [depth.reference] table"), std::string::npos) << r.what();
 }
@@ -136,7 +137,8 @@ final_deg = -30
   EXPECT_EQ(afsmc::io::parse_scenario(afsmc::io::to_toml(s), "again.toml"), s);
   // Overlapping transitions are named at the reference's key.
   const ScenarioError e = rejection(
-      "[depth.reference]\nkind = \"schedule\"\npoints_m = [[0, 10], [10, 20]]\nmax_rate_m_s = 0.1\n");
+      "[depth.reference]\nkind = \"schedule\"\npoints_m = [[0, 10], [10, 20]]\nmax_rate_m_s = "
+      "0.1\n");
   EXPECT_EQ(e.key(), "depth.reference.points_m[1]");
   EXPECT_EQ(e.line(), 3);
 }

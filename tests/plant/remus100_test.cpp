@@ -1,4 +1,4 @@
-// The REMUS 100 6-DOF plant (Prestero 2001; reference README): mass matrix, straight running,
+// The REMUS 100 6-DOF plant (Prestero 2001; docs/plant.md): mass matrix, straight running,
 // roll offset, fin signs, linearization and open-loop instability, fin factor, current.
 #include "afsmc/plant/remus100.hpp"
 
@@ -54,7 +54,7 @@ TEST(Remus100, MassMatrixIsSymmetricPositiveDefiniteAndInvertedOnce) {
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(m);
   EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
   EXPECT_LT((m * plant.inverse_mass_matrix() - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
-  // Entries of the reference README's matrix.
+  // Entries of the mass matrix of docs/plant.md ("Structure of the equations").
   const Remus100Coefficients c;
   EXPECT_DOUBLE_EQ(m(0, 0), c.m - c.Xudot);
   EXPECT_DOUBLE_EQ(m(0, 4), c.m * c.zg);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "afsmc/make_run.hpp"
+#include "remus_scenarios.hpp"
 
 namespace {
 
@@ -155,15 +156,7 @@ TEST(SampledLoop, TimingNamesTheKeyAtFault) {
 // --- REMUS as an application of the loop ------------------------------------------------------
 
 Scenario short_disturbed() {
-  Scenario s;
-  s.simulation.duration_s = 20.0;
-  auto& r = s.remus();
-  r.vehicle.phi0_deg = 5.0;
-  r.vehicle.fin_coefficient_factor = 2.0;
-  r.current.model = afsmc::remus::CurrentModel::gauss_markov;
-  r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
-  r.current.direction_deg = 120.0;
-  return s;
+  return afsmc::test::disturbed(20.0);
 }
 
 bool same_trajectory(const afsmc::Trajectory& a, const afsmc::Trajectory& b) {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "afsmc/make_run.hpp"
+#include "remus_scenarios.hpp"
 
 namespace {
 
@@ -72,15 +73,9 @@ TEST(SensorNoise, RejectsNegativeOrNanDeviations) {
 }
 
 Scenario disturbed_with(const char* depth, const char* heading) {
-  Scenario s;
-  s.simulation.duration_s = 30.0;
+  Scenario s = afsmc::test::disturbed(30.0);
   s.simulation.log_period_s = s.simulation.control_period_s;
   auto& r = s.remus();
-  r.vehicle.phi0_deg = 5.0;
-  r.vehicle.fin_coefficient_factor = 2.0;
-  r.current.model = afsmc::remus::CurrentModel::gauss_markov;
-  r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
-  r.current.direction_deg = 120.0;
   r.current.direction_random = true;
   r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
   r.depth.laws.controller = depth;

@@ -11,12 +11,13 @@
 namespace afsmc {
 
 //! Parameters of one adaptive fuzzy sliding mode channel, Eqs. (40)–(56) with the signs of
-//! DESIGN.md §3.2: with d = sgn(∂ṡ/∂u),
+//! docs/design.md §3.2: with d = sgn(∂ṡ/∂u),
 //!   u       = b̂ᵀw(s) − d·κ̂·sgn(s)          (49), (55)
 //!   dB̂/dt   = −d·α1·s·w(s)                  (54)  (the printed "α1 W(S)" lacks the factor s)
 //!   dκ̂/dt   = α2·|s|                        (56)
 //! which make V = ½s² + |β|/(2α1)·b̃ᵀb̃ + |β|/(2α2)·κ̃² (Eq. (57), β = ∂ṡ/∂u) non-increasing.
-//! The robust modifications of DESIGN.md §3.3 are all off by default (the pure law as printed).
+//! The robust modifications of docs/design.md §3.3 are all off by default (the pure law as
+//! printed).
 struct AfsmcParameters {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -28,7 +29,7 @@ struct AfsmcParameters {
   double direction = 1.0;  //!< d = sgn(∂ṡ/∂u), +1 or −1 (from the nominal model's sign)
   double u_max = kInf;     //!< output saturation |u| ≤ u_max > 0 [unit of u]
 
-  // Robust modifications, DESIGN.md §3.3 (each off at its default).
+  // Robust modifications, docs/design.md §3.3 (each off at its default).
   double boundary_layer = 0.0;  //!< Φ ≥ 0: sat(s/Φ) replaces sgn(s) in Eq. (55); 0 = sgn
   double dead_zone = 0.0;       //!< ε ≥ 0: no adaptation while |s| < ε
   double b_min = -kInf;         //!< projection: b̂ kept in [b_min, b_max] [unit of u]

@@ -12,7 +12,7 @@ namespace afsmc {
 //! Parameters of a sampled PID loop in the standard (ISA) form, on a tracking error e = y_d − y
 //! whose rate ė comes from a measured rate (derivative on the measurement, no derivative kick):
 //!   u = −d·Kp·(e + Td·ė + (1/Ti)·∫e dt),   saturated to ±u_max,
-//! with d = sgn(∂ë/∂u) the control direction, as for AFSMC (DESIGN.md §3.2). Prestero's inner
+//! with d = sgn(∂ë/∂u) the control direction, as for AFSMC (docs/design.md §3.2). Prestero's inner
 //! pitch loop δs = −Kp·(td·s + 1)·e_θ (thesis ch. 9, Fig. 9-5) is d = +1, Ti = ∞. With
 //! Prestero's fin signs (+δs pitches the nose down, +δr turns to port) d = +1 on both REMUS
 //! channels: ∂ë/∂δ = −g52 > 0 and −g61 > 0 (docs/baselines.md).

@@ -15,7 +15,7 @@ struct GaussianPartition {
   RuleVector widths;   //!< σ_r > 0 [unit of s]
 
   //! n sets with centres evenly spaced over [−s_max, s_max] and widths equal to the spacing
-  //! (DESIGN.md §5.2); n = 1 gives one set at 0 of width s_max.
+  //! (docs/design.md §5.2); n = 1 gives one set at 0 of width s_max.
   [[nodiscard]] static GaussianPartition evenly_spaced(int n, double s_max) {
     require(
         n >= 1 && n <= kMaxRules, "rules",

@@ -14,6 +14,7 @@
 #include "afsmc/laws/pid_law.hpp"
 #include "afsmc/laws/smc_law.hpp"
 #include "afsmc/text/did_you_mean.hpp"
+#include "afsmc/visit.hpp"
 
 namespace afsmc {
 
@@ -61,6 +62,7 @@ struct ChannelLawConfig {
 //! Every law's name: the built-in ones, then the registered ones.
 [[nodiscard]] inline std::vector<LawInfo> law_infos() {
   std::vector<LawInfo> out;
+  out.reserve(BuiltinLaws::size + LawRegistry::instance().entries().size());
   for (const LawInfo* i : BuiltinLaws::infos)
     out.push_back(*i);
   for (const auto& e : LawRegistry::instance().entries())
@@ -162,24 +164,22 @@ ChannelLaw make_builtin(std::size_t index, const BuiltinLaws::Configs& configs,
 }
 
 [[nodiscard]] inline const LawInfo& info(const ChannelLaw& law) noexcept {
-  return std::visit(
-      [](const auto& l) -> const LawInfo& {
-        if constexpr (std::is_same_v<std::decay_t<decltype(l)>, CustomLaw>)
-          return l.info();
-        else
-          return std::decay_t<decltype(l)>::info;
-      },
-      law);
+  return visit_noexcept(law, [](const auto& l) noexcept -> const LawInfo& {
+    if constexpr (std::is_same_v<std::decay_t<decltype(l)>, CustomLaw>)
+      return l.info();
+    else
+      return std::decay_t<decltype(l)>::info;
+  });
 }
 inline LawOutput step(ChannelLaw& law, const LawInput& in, double Ts) noexcept {
-  return std::visit([&](auto& l) noexcept { return l.step(in, Ts); }, law);
+  return visit_noexcept(law, [&](auto& l) noexcept { return l.step(in, Ts); });
 }
 inline void columns(const ChannelLaw& law, std::vector<std::string>& names,
                     std::string_view suffix) {
   std::visit([&](const auto& l) { l.columns(names, suffix); }, law);
 }
 inline void log(const ChannelLaw& law, double*& row) noexcept {
-  std::visit([&](const auto& l) noexcept { l.log(row); }, law);
+  visit_noexcept(law, [&](const auto& l) noexcept { l.log(row); });
 }
 inline void report(const ChannelLaw& law, ReportSink& sink) {
   std::visit([&](const auto& l) { l.report(sink); }, law);

@@ -22,7 +22,7 @@ inline void describe(schema::Visitor& v, FixedConfig& c) {
 }
 
 //! A constant command, open loop.
-class FixedLaw {
+class FixedLaw : public NoLogColumns {
  public:
   using Config = FixedConfig;
   static constexpr LawInfo info{"fixed", LawKind::sliding, "a constant command (open loop)"};
@@ -36,8 +36,6 @@ class FixedLaw {
     return {deflection_, deflection_};
   }
 
-  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
-  void log(double*& /*row*/) const noexcept {}
   void report(ReportSink& r) const { r.number("deflection_rad", deflection_); }
 
  private:

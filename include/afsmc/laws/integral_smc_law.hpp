@@ -33,7 +33,7 @@ inline void describe(schema::Visitor& v, IntegralSmcConfig& c) {
 
 //! Fossen's integral SMC on the driven output (attitude kind: tracks θ_d in an under-actuated
 //! channel), with the channel's nominal attitude model.
-class IntegralSmcLaw {
+class IntegralSmcLaw : public NoLogColumns {
  public:
   using Config = IntegralSmcConfig;
   static constexpr LawInfo info{"integral_smc", LawKind::attitude,
@@ -51,8 +51,6 @@ class IntegralSmcLaw {
     return {out.u, out.u_unsaturated};
   }
 
-  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
-  void log(double*& /*row*/) const noexcept {}
   void report(ReportSink& r) const {
     r.number("lambda", params_.lambda);
     r.number("k_d", params_.k_d);

@@ -100,6 +100,12 @@ class ReportSink {
   virtual void end_object() = 0;
 };
 
+//! The columns of a law that logs nothing of its own (a base of such laws).
+struct NoLogColumns {
+  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
+  void log(double*& /*row*/) const noexcept {}
+};
+
 //! A channel law. `Config` is the law's scenario table ([CHANNEL.NAME]), declared once by
 //! `describe(schema::Visitor&, Config&)`; the law is built from it and the channel's context
 //! (throwing ParameterError that names the Config key at fault); `step` runs once per control

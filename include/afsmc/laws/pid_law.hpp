@@ -27,7 +27,7 @@ inline void describe(schema::Visitor& v, PidConfig& c) {
 
 //! A PID on the driven output's error (attitude kind: with an outer loop in an under-actuated
 //! channel it tracks θ_d). The control direction d comes from the channel's nominal model.
-class PidLaw {
+class PidLaw : public NoLogColumns {
  public:
   using Config = PidConfig;
   static constexpr LawInfo info{"pid", LawKind::attitude,
@@ -43,8 +43,6 @@ class PidLaw {
     return {out.u, out.u_unsaturated};
   }
 
-  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
-  void log(double*& /*row*/) const noexcept {}
   void report(ReportSink& r) const {
     r.number("kp", params_.kp);
     r.number("td_s", params_.td);

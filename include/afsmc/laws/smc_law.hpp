@@ -25,7 +25,7 @@ inline void describe(schema::Visitor& v, SmcConfig& c) {
 
 //! Conventional SMC: u = u_eq + u_rb from the channel's nominal sliding dynamics at each sample
 //! (control/smc_channel.hpp). Logs nothing of its own.
-class SmcLaw {
+class SmcLaw : public NoLogColumns {
  public:
   using Config = SmcConfig;
   static constexpr LawInfo info{"smc", LawKind::sliding,
@@ -42,8 +42,6 @@ class SmcLaw {
     return {out.u, out.u_equivalent + out.u_robust};
   }
 
-  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
-  void log(double*& /*row*/) const noexcept {}
   void report(ReportSink& r) const {
     r.number("delta", params_.delta);
     r.number("boundary_layer", params_.boundary_layer);

@@ -20,7 +20,7 @@ namespace afsmc {
 }
 
 //! The switching function of a sliding mode law: sgn(s) for Φ = 0, sat(s/Φ) for a boundary
-//! layer of half-width Φ > 0 (DESIGN.md §3.3).
+//! layer of half-width Φ > 0 (docs/design.md §3.3).
 [[nodiscard]] constexpr double switching(double s, double phi) noexcept {
   return phi > 0.0 ? sat(s / phi) : sign(s);
 }

@@ -12,8 +12,8 @@ namespace afsmc::remus {
 //!   ż = −u0·θ,   θ̇ = q,   q̇ = f5(θ, q) + g52·δs
 //! at constant surge u0 with w ≈ 0 (Section 4.3). f5 and g52 are row "q" of the heave–pitch block
 //! of the 6-DOF model (Eq. (69)): [ẇ, q̇]ᵀ = M_wq⁻¹·[Z, M]ᵀ, with Prestero's Z and M at
-//! ν = [u0, 0, 0, 0, q, 0] (reference README; thesis eq. 6.7). A small plant for tests and for the
-//! model-based baseline; the simulator flies the full model.
+//! ν = [u0, 0, 0, 0, q, 0] (thesis eq. 6.7; docs/plant.md, "Structure of the equations"). A small
+//! plant for tests and for the model-based baseline; the simulator flies the full model.
 struct ReducedPitchModel {
   using State = Eigen::Vector3d;  //!< [z [m], θ [rad], q [rad/s]]
 
@@ -25,7 +25,7 @@ struct ReducedPitchModel {
   ReducedPitchModel(const Remus100Coefficients& coefficients, double surge)
       : c(coefficients), u0(surge) {
     require_positive(u0, "u0");
-    // Heave–pitch block of the mass matrix (reference README).
+    // Heave–pitch block of the mass matrix (docs/plant.md, "Structure of the equations").
     const double m11 = c.m - c.Zwdot, m12 = -c.m * c.xg - c.Zqdot;
     const double m21 = -c.m * c.xg - c.Mwdot, m22 = c.Iyy - c.Mqdot;
     const double det = m11 * m22 - m12 * m21;

@@ -34,7 +34,8 @@ struct FinIndex {
 
 //! The mass matrix M = M_RB + M_A of Prestero's model about the body origin (the centre of
 //! buoyancy): Fossen's M_RB with r_g = [xg yg zg] and Prestero's added mass (thesis eq. 6.9;
-//! reference README). Symmetric for the canonical set (Yṙ = Nv̇, Zq̇ = Mẇ).
+//! docs/plant.md, "Structure of the equations"). Symmetric for the canonical set (Yṙ = Nv̇, Zq̇ =
+//! Mẇ).
 [[nodiscard]] inline Matrix6d mass_matrix(const Remus100Coefficients& c) {
   const double m = c.m;
   Matrix6d mm;
@@ -108,7 +109,8 @@ class Remus100 {
 
   //! Hydrostatic (restoring) forces and moments [N, N m] in the body frame, X_HS … N_HS of the
   //! paper's Eqs. (88)–(93): −g(η) of Fossen (2021, Ch. 4) with W at r_g and B at r_b. The K_HS
-  //! yg-term has Fossen's sign (the reference README prints the opposite; zero for yg = yb = 0).
+  //! yg-term has Fossen's sign (the structure note of docs/plant.md ("Sources of the reference
+  //! data") printed the opposite; zero for yg = yb = 0).
   [[nodiscard]] Vector6d hydrostatic_forces(const EulerTrig& t) const noexcept {
     const double net = c_.W - c_.B;                 // W − B [N], −7 N canonical
     const double gx = c_.xg * c_.W - c_.xb * c_.B;  // [N m]

@@ -79,20 +79,20 @@ inline void describe(schema::Visitor& v, ReferenceConfig& r, const ReferenceUnit
                     points = reference_key("points", u.value);
   schema::choice(v, "kind", r.kind, kReferenceKinds, {"", {}, "the signal's kind"});
   const ReferenceKind k = r.kind;
-  v.when(k == ReferenceKind::constant, "kind = \"constant\"", [&] {
+  v.when(k == ReferenceKind::constant, R"(kind = "constant")", [&] {
     v.number(value, r.value, {u.value, schema::kAnyFinite, "the value"});
   });
   v.when(k == ReferenceKind::step || k == ReferenceKind::shaped_step || k == ReferenceKind::ramp ||
              k == ReferenceKind::schedule,
-         "kind = \"step\", \"shaped_step\", \"ramp\" or \"schedule\"", [&] {
+         R"(kind = "step", "shaped_step", "ramp" or "schedule")", [&] {
            v.number(initial, r.initial, {u.value, schema::kAnyFinite, "the value at first"});
          });
   v.when(k == ReferenceKind::step || k == ReferenceKind::shaped_step,
-         "kind = \"step\" or \"shaped_step\"", [&] {
+         R"(kind = "step" or "shaped_step")", [&] {
            v.number(final, r.final, {u.value, schema::kAnyFinite, "the value after the step"});
            v.number("time_s", r.time_s, {"s", schema::kAnyFinite, "when the step begins"});
          });
-  v.when(k == ReferenceKind::ramp, "kind = \"ramp\"", [&] {
+  v.when(k == ReferenceKind::ramp, R"(kind = "ramp")", [&] {
     v.number(rate, r.rate, {u.rate, schema::kAnyFinite, "the ramp's rate"});
     v.number("start_s", r.start_s, {"s", schema::kAnyFinite, "when the ramp begins"});
     v.number(final, r.ramp_final,
@@ -101,7 +101,7 @@ inline void describe(schema::Visitor& v, ReferenceConfig& r, const ReferenceUnit
               "in the direction of the rate"});
   });
   v.when(k == ReferenceKind::shaped_step || k == ReferenceKind::schedule,
-         "kind = \"shaped_step\" or \"schedule\"", [&] {
+         R"(kind = "shaped_step" or "schedule")", [&] {
            v.number(max_rate, r.max_rate,
                     {u.rate, schema::kPositiveOrInf, "rate limit of the transitions (inf: none)"});
            v.number(max_accel, r.max_accel,
@@ -109,7 +109,7 @@ inline void describe(schema::Visitor& v, ReferenceConfig& r, const ReferenceUnit
                      "acceleration limit of the transitions (inf: none)"});
          });
   v.when(k == ReferenceKind::schedule || k == ReferenceKind::profile,
-         "kind = \"schedule\" or \"profile\"", [&] {
+         R"(kind = "schedule" or "profile")", [&] {
            v.pairs(points, r.points, schema::kAnyFinite,
                    {u.value, schema::kAnyFinite,
                     "[[t_s, value], ...], times increasing: the set-points (schedule) or knots "

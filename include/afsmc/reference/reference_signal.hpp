@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "afsmc/parameter_error.hpp"
+#include "afsmc/visit.hpp"
 
 namespace afsmc {
 
@@ -203,7 +204,7 @@ inline void validate_points(const std::vector<SetPoint>& points) {
   return {k.value + slope * (t - k.time), slope, 0.0};
 }
 [[nodiscard]] inline ReferenceSample sample(const ReferenceSignal& r, double t) noexcept {
-  return std::visit([t](const auto& kind) { return sample(kind, t); }, r);
+  return visit_noexcept(r, [t](const auto& kind) { return sample(kind, t); });
 }
 
 // --- initial_value (t = −∞) and final_value (t → +∞; ±inf for an endless ramp) -------------
@@ -225,7 +226,7 @@ inline void validate_points(const std::vector<SetPoint>& points) {
   return r.points.empty() ? detail::kNaN : r.points.front().value;
 }
 [[nodiscard]] inline double initial_value(const ReferenceSignal& r) noexcept {
-  return std::visit([](const auto& kind) { return initial_value(kind); }, r);
+  return visit_noexcept(r, [](const auto& kind) { return initial_value(kind); });
 }
 
 [[nodiscard]] inline double final_value(const ConstantReference& r) noexcept {
@@ -244,7 +245,7 @@ inline void validate_points(const std::vector<SetPoint>& points) {
   return r.points.empty() ? detail::kNaN : r.points.back().value;
 }
 [[nodiscard]] inline double final_value(const ReferenceSignal& r) noexcept {
-  return std::visit([](const auto& kind) { return final_value(kind); }, r);
+  return visit_noexcept(r, [](const auto& kind) { return final_value(kind); });
 }
 
 // --- transitions: when the reference moves, in time order, touching intervals merged ---------

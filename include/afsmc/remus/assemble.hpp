@@ -124,7 +124,7 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
   State x0;
   x0 << v.u0_mps, v.v0_mps, v.w0_mps, deg2rad(v.p0_deg_s), deg2rad(v.q0_deg_s), deg2rad(v.r0_deg_s),
       v.x0_m, v.y0_m, v.z0_m, deg2rad(v.phi0_deg), deg2rad(v.theta0_deg), deg2rad(v.psi0_deg);
-  return {std::move(dynamics), std::move(fins), std::move(current), std::move(sensors), x0};
+  return {dynamics, fins, current, sensors, x0};
 }
 
 //! The depth and heading autopilot, on the nominal coefficients (fin factor 1).
@@ -170,8 +170,8 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 //! The whole run, ready to fly.
 [[nodiscard]] inline RemusLoop make_loop(const RemusConfig& c, const sim::SimulationConfig& s) {
   const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
-  return RemusLoop(make_vehicle(c, static_cast<std::uint64_t>(s.seed)), make_autopilot(c),
-                   references(c), timing);
+  return {make_vehicle(c, static_cast<std::uint64_t>(s.seed)), make_autopilot(c), references(c),
+          timing};
 }
 
 }  // namespace afsmc::remus

@@ -40,6 +40,7 @@ struct VehicleConfig {
 [[nodiscard]] inline const std::vector<std::string_view>& coefficient_names() {
   static const std::vector<std::string_view> names = [] {
     std::vector<std::string_view> n;
+    n.reserve(kRemus100Fields.size());
     for (const auto& f : kRemus100Fields)
       n.push_back(f.name);
     return n;
@@ -138,18 +139,18 @@ struct CurrentConfig {
 inline void describe(schema::Visitor& v, CurrentConfig& c) {
   schema::choice(v, "model", c.model, kCurrentModels, {"", {}, "the current model"});
   const CurrentModel m = c.model;
-  v.when(m == CurrentModel::constant, "model = \"constant\"", [&] {
+  v.when(m == CurrentModel::constant, R"(model = "constant")", [&] {
     v.number("speed_mps", c.speed_mps, {"m/s", schema::kNonNegative, "speed V_c"});
   });
-  v.when(m == CurrentModel::gauss_markov, "model = \"gauss_markov\"",
+  v.when(m == CurrentModel::gauss_markov, R"(model = "gauss_markov")",
          [&] { describe(v, c.speed, "mps", "m/s"); });
-  v.when(m != CurrentModel::none, "model = \"constant\" or \"gauss_markov\"", [&] {
+  v.when(m != CurrentModel::none, R"(model = "constant" or "gauss_markov")", [&] {
     v.number("direction_deg", c.direction_deg,
              {"deg", schema::kAnyFinite, "azimuth it flows toward, from north, positive east"});
     v.number("vertical_angle_deg", c.vertical_angle_deg,
              {"deg", schema::kAnyFinite, "angle below the horizontal"});
   });
-  v.when(m == CurrentModel::gauss_markov, "model = \"gauss_markov\"", [&] {
+  v.when(m == CurrentModel::gauss_markov, R"(model = "gauss_markov")", [&] {
     v.optional_table("direction_process", c.direction_random,
                      "the azimuth as its own Gauss-Markov process (absent: fixed at direction_deg)",
                      [&](schema::Visitor& t) {
@@ -331,17 +332,14 @@ inline void describe(schema::Visitor& v, RemusConfig& c) {
           [&](schema::Visitor& t) { describe(t, c.sensors); });
   v.table("depth", "the depth channel: reference, surface Eq. (80), law",
           [&](schema::Visitor& t) { describe(t, c.depth); });
-  // Across tables (the fixed law's command is built only when it flies).
-  const double fixed = c.depth.laws.get<FixedLaw>().deflection_deg;
-  v.check(
-      std::abs(fixed) <= c.vehicle.fin_limit_deg, "depth.fixed.deflection_deg",
-      "exceeds the fin limit vehicle.fin_limit_deg = " + schema::shortest(c.vehicle.fin_limit_deg));
   v.table("heading", "the heading channel: reference, surface Eq. (86), law",
           [&](schema::Visitor& t) { describe(t, c.heading); });
-  const double fixed_heading = c.heading.laws.get<FixedLaw>().deflection_deg;
-  v.check(
-      std::abs(fixed_heading) <= c.vehicle.fin_limit_deg, "heading.fixed.deflection_deg",
-      "exceeds the fin limit vehicle.fin_limit_deg = " + schema::shortest(c.vehicle.fin_limit_deg));
+  // Across tables: a fixed command within the fins' limit (checked whether it flies or not).
+  for (const auto& [key, laws] : {std::pair{"depth.fixed.deflection_deg", &c.depth.laws},
+                                  std::pair{"heading.fixed.deflection_deg", &c.heading.laws}})
+    v.check(std::abs(laws->get<FixedLaw>().deflection_deg) <= c.vehicle.fin_limit_deg, key,
+            "exceeds the fin limit vehicle.fin_limit_deg = " +
+                schema::shortest(c.vehicle.fin_limit_deg));
   v.table("acceptance", "what a run must do to pass",
           [&](schema::Visitor& t) { describe(t, c.acceptance); });
 }

@@ -171,7 +171,7 @@ class SampledLoop {
   }
 
  private:
-  std::array<ChannelMetrics, C> make_metrics() const {
+  [[nodiscard]] std::array<ChannelMetrics, C> make_metrics() const {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
       return std::array<ChannelMetrics, C>{ChannelMetrics(metrics_config(I))...};
     }
@@ -180,7 +180,7 @@ class SampledLoop {
 
   // The step a channel's metrics are measured against: from its initial output to the value
   // of its reference at the end of the run.
-  ChannelMetricsConfig metrics_config(std::size_t c) const {
+  [[nodiscard]] ChannelMetricsConfig metrics_config(std::size_t c) const {
     const ChannelSpec& spec = plant_.channel(c);
     return {plant_.output(x_, c), sample(references_[c], timing_.duration).value,
             timing_.duration,     0.02,

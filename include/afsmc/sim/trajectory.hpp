@@ -11,7 +11,7 @@
 namespace afsmc {
 
 //! A run's logged signals: named columns of doubles, column-major, preallocated for a known
-//! number of rows so that appending a row never allocates (DESIGN.md §1). Columns are fixed at
+//! number of rows so that appending a row never allocates (docs/design.md §1). Columns are fixed at
 //! construction; rows past the capacity are refused (append_row returns false), never reallocated.
 class Trajectory {
  public:

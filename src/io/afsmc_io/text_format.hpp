@@ -2,6 +2,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace afsmc::io {
 
@@ -15,6 +16,15 @@ void append_number(std::string& out, double v);
 //! A double-quoted string with ", \ and control characters escaped as JSON and TOML both read
 //! them (\uXXXX); TOML also gets DEL escaped.
 [[nodiscard]] std::string quoted_string(std::string_view s);
+
+//! The pieces of `text` between the separators ("a.b" → {"a", "b"}; "" → {""}).
+[[nodiscard]] std::vector<std::string> split(std::string_view text, char separator);
+
+//! A Markdown table cell: pipes escaped, line breaks flattened.
+[[nodiscard]] std::string md_cell(std::string_view text);
+
+//! The scenario file's text; ScenarioError ("(file)") when it cannot be read.
+[[nodiscard]] std::string read_text_file(const std::string& path);
 
 //! A Markdown table number: 4 significant digits, "—" where there is none.
 [[nodiscard]] std::string md_number(double v);
