@@ -20,18 +20,21 @@ namespace afsmc::remus {
 
 //! The REMUS depth channel: depth z is under-actuated, reached through the pitch θ that the stern
 //! planes δs drive (the paper's Section 4.3). Every law gets the pitch command of one outer loop,
-//! θ_d = θ_loop + θ_ff, q_d = q_loop + q_ff, where θ_ff = −ż_d/u0 and q_ff = −z̈_d/u0 make the
-//! design model ż = −u0·θ (Eq. (71)) follow a moving reference (Eq. (74) with ż_d ≠ 0; zero for a
-//! constant depth, as in the paper), and θ_loop is
+//! θ_d = θ_loop + θ_ff, where θ_ff = −ż_d/u0 makes the design model ż = −u0·θ (Eq. (71)) follow
+//! a moving reference (Eq. (74) with ż_d ≠ 0; zero for a constant depth, as in the paper; its
+//! rate −z̈_d/u0 enters the nominal model only), q_d = q_loop, and θ_loop is
 //!  - for sliding laws (AFSMC, SMC, …), in the surface Eq. (80) s_p = q̃ + (k2 + k1·u0)·θ̃ −
 //!    k1·k2·z̃: θ_loop = 0 as in the paper, or, beyond it, θ_loop = −k_I·∫z̃ dt (integral_gain),
 //!    clamped at ±integral_limit (q_loop = θ̇_loop, 0 at the clamp); the pitch limit saturates z̃
 //!    in Eq. (80) at pitch_limit·(k2 + k1·u0)/(k1·k2), so that s_p = 0 asks for |θ| ≤ the limit;
 //!  - for attitude laws (PID, integral SMC: Prestero's successive loops), θ_loop =
 //!    clamp(γ·(z̃ + k_z·∫z̃ dt), ±θ_max) (control/depth_outer_loop.hpp), the inner law tracking it
-//!    with the error θ_d − θ (θ̇_d neglected but for q_ff).
+//!    with the error θ_d − θ (θ̇_d neglected).
 //! Both integrals are ConditionalIntegrators (one anti-windup: clamped for the surface, frozen on
-//! saturation of θ_d or the fin for the successive loop). s_p is computed and logged for every
+//! saturation of θ_d or the fin for the successive loop). They keep integrating while the
+//! reference moves: the feed-forward −ż_d/u0 ignores the angle of attack, and the integral
+//! supplies the rest (measured on depth-profile.toml: freezing them there doubled the depth IAE,
+//! 56 → 113 m·s, the vehicle lagging 0.57 m behind the schedule). s_p is computed and logged for every
 //! law. The model-based laws get the nominal reduced model Eq. (71) at the surface's u0.
 class DepthChannel {
  public:
@@ -71,14 +74,17 @@ class DepthChannel {
     const double z_error_used = clamp(z_error, -z_error_limit_, z_error_limit_);
     const bool at_limit = integral_gain_ > 0.0 && surface_integral_.at_limit();
     const double q_loop = at_limit ? 0.0 : -integral_gain_ * z_error;
-    double theta_d = surface_integral_.value + theta_ff, q_d = q_loop + q_ff;
+    // θ_ff is C¹ for a shaped reference; its rate q_ff jumps where z̈_d does, and fed into q̃ it
+    // would kick s_p (a one-sample fin spike at every phase of a transition): q̃ takes the
+    // integral's rate only, and θ̇_ff enters the nominal model alone.
+    double theta_d = surface_integral_.value + theta_ff, q_d = q_loop;
     const double s =
         surface_(pitch_errors(z_ref.value, z_ref.value - z_error_used, theta_d, m.theta, q_d, m.q));
     DepthLoopCommand outer;
     if (successive_) {
       outer = pitch_command(*successive_, successive_state_, z_error);
       theta_d = outer.theta_d + theta_ff;
-      q_d = q_ff;
+      q_d = 0.0;  // θ̇_d neglected, the inner loops' rate from the measurement alone
     }
     theta_d_ = theta_d;
     const auto nominal = [&]() noexcept {
@@ -130,11 +136,10 @@ class DepthChannel {
   }
 
   // ṡ_p ≈ drift + gain·δs on the nominal reduced model Eq. (71), Eq. (32): with s_p = c0·z̃ +
-  // c1·θ̃ + q̃, z̃' = ż_d + u0·θ, θ̃' = q_d − q, q̃' = q̇_d − (f5 + g52·δs). Of q_d, only the
-  // reference's feed-forward q_ff enters (its derivative, from the third derivative of z_d, is not
-  // known: 0): the integral option and the pitch limit are left out of the model, as the design
-  // of Eq. (80) for a constant depth leaves them (measured: adding both made the SMC worse on
-  // robust-disturbed, IAE 305 against 266 m·s).
+  // c1·θ̃ + q̃, z̃' = ż_d + u0·θ, θ̃' = θ̇_d − q, q̃' = q̇_d − (f5 + g52·δs). Of θ̇_d, the
+  // reference's part θ̇_ff = q_ff enters; the integral option and the pitch limit are left out of
+  // the model, as the design of Eq. (80) for a constant depth leaves them (measured: adding both
+  // made the SMC worse on robust-disturbed, IAE 305 against 266 m·s).
   [[nodiscard]] NominalSlidingDynamics sliding(double theta, double q, double z_ref_rate,
                                                double q_ff) const noexcept {
     const auto& c = surface_.coefficients;
