@@ -23,6 +23,11 @@ add_subdirectory(io)
 add_subdirectory(cli)
 
 # The installed core, consumed by an outside project through find_package(afsmc).
+# A sanitizer build installs sanitized static libraries: the consumer links with the same flags.
+set(consumer_flags "")
+if(AFSMC_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME install_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_consumer "${consumer_flags}")

@@ -75,6 +75,17 @@ TEST(Schema, AValueInAFileIsNamedAtItsLineAndColumn) {
   EXPECT_EQ(e.key(), "depth.afsmc.alpha2");
 }
 
+TEST(Schema, AConstraintBlamesTheKeyThatBreaksIt) {
+  // A run too long because of a tiny step is the step's fault, not the duration's.
+  EXPECT_EQ(rejection("", {"simulation.step_s=1e-12", "simulation.control_period_s=1e-12",
+                           "simulation.log_period_s=1e-12"})
+                .key(),
+            "simulation.step_s");
+  EXPECT_EQ(rejection("", {"simulation.duration_s=1e9"}).key(), "simulation.duration_s");
+  // A log period that is no multiple of Ts is the log period's.
+  EXPECT_EQ(rejection("[simulation]\nlog_period_s = 0.015\n").key(), "simulation.log_period_s");
+}
+
 TEST(Schema, WhatOnlyTheCoreRejectsIsNamedAtItsSourceToo) {
   // Iyy ≤ 0 passes the schema (any finite override) and fails the plant's own checks.
   const ScenarioError e = rejection("[vehicle.coefficients]\nIyy = -1.0\n");

@@ -68,7 +68,8 @@ class DepthChannel {
 
   //! The command for [t_k, t_k + Ts) from the measurement and the depth reference at t_k.
   LawOutput step(const Measurement& m, const ReferenceSample& z_ref, double Ts) noexcept {
-    const double theta_ff = -z_ref.rate / u0_, q_ff = -z_ref.acceleration / u0_;
+    const double theta_ff = moving_reference_ ? -z_ref.rate / u0_ : 0.0;
+    const double q_ff = moving_reference_ ? -z_ref.acceleration / u0_ : 0.0;
     // Eq. (80) with the surface's outer loop (every law: s_p is logged).
     const double z_error = z_ref.value - m.z;
     const double z_error_used = clamp(z_error, -z_error_limit_, z_error_limit_);
