@@ -279,7 +279,7 @@ int exit_status(const std::vector<RunSummary>& runs) {
 int run_command_line(int argc, char** argv) {
   CLI::App app{"afsmc — adaptive fuzzy sliding mode control of under-actuated systems"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("afsmc ") + AFSMC_VERSION);
+  app.set_version_flag("--version", std::string("afsmc ") + AFSMC_VERSION + "\n");
 
   fs::path scenario_file, out_dir;
   std::vector<std::string> sets;

@@ -51,11 +51,13 @@ namespace {
 
 constexpr const char* kSetPrefix = "--set ";
 
-//! The values read so far (full key paths): what derived defaults are taken from.
+//! The values read so far (full key paths): what derived defaults are taken from; and which keys
+//! a --set gave (a value it inserts as plain text carries no source of its own).
 struct Reading {
   std::string file;
   SourceMap* sources = nullptr;
   std::map<std::string, double, std::less<>> numbers;
+  std::map<std::string, std::string, std::less<>> set_by;  // key path → "--set KEY=VALUE"
 };
 
 Source source_of(const toml::source_region& where, const std::string& file) {
@@ -271,7 +273,7 @@ class TomlReader final : public schema::Visitor {
     for (auto&& [k, node] : *t) {
       const std::string_view name = k.str();
       const std::string path = full(key) + "." + std::string(name);
-      const Source at = source_of(where(k, node), reading_.file);
+      const Source at = this->at(key, where(k, node));
       if (std::find(names.begin(), names.end(), name) == names.end()) {
         const std::string hint = did_you_mean(name, names);
         fail_at(at, path,
@@ -347,7 +349,7 @@ class TomlReader final : public schema::Visitor {
     for (auto&& [k, v] : table_) {
       const std::string_view name = k.str();
       if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
-      const Source at = source_of(where(k, v), reading_.file);
+      const Source at = this->at(name, where(k, v));
       const auto other = std::find_if(conditional_.begin(), conditional_.end(),
                                       [&](const auto& c) { return c.first == name; });
       if (other != conditional_.end())
@@ -380,13 +382,23 @@ class TomlReader final : public schema::Visitor {
     return n;
   }
 
+  // Where the value of `key` (a key of this table, or an element "b0[2]") came from.
+  [[nodiscard]] Source at(std::string_view key, const toml::source_region& where) const {
+    if (!where.path) {
+      const auto set = reading_.set_by.find(full(key));
+      if (set != reading_.set_by.end()) return {set->second, 0, 0};
+    }
+    return source_of(where, reading_.file);
+  }
+
   void record(std::string_view key, const toml::node& n) {
-    reading_.sources->keys[full(key)] = source_of(n.source(), reading_.file);
+    reading_.sources->keys[full(key)] = at(key, n.source());
   }
 
   [[noreturn]] void fail(std::string_view key, const std::string& message) const {
     const toml::node* n = table_.get(key);
-    fail_at(source_of(n ? n->source() : table_.source(), reading_.file), full(key), message);
+    fail_at(n ? at(key, n->source()) : source_of(table_.source(), reading_.file), full(key),
+            message);
   }
 
   const toml::array* array(std::string_view key) {
@@ -447,13 +459,19 @@ void apply_override(toml::table& root, const std::string& assignment) {
     if (!next->is_table()) fail_set(key, fmt::format("'{}' is not a table", parts[i]));
     table = next->as_table();
   }
-  // The value as TOML if it parses as one, else as a plain string.
+  // The value as TOML if it parses as one, else as a string (quoted, so that it still carries
+  // the --set as its source; text that is not even a TOML string goes in raw, and Reading::set_by
+  // names its source).
   toml::table parsed;
   try {
     parsed = toml::parse("value = " + value, where);
   } catch (const toml::parse_error&) {
-    parsed = toml::parse("value = \"\"", where);
-    parsed.insert_or_assign("value", value);
+    try {
+      parsed = toml::parse("value = " + quoted_string(value), where);
+    } catch (const toml::parse_error&) {
+      parsed = toml::parse("value = \"\"", where);
+      parsed.insert_or_assign("value", value);
+    }
   }
   table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
@@ -476,7 +494,9 @@ ReadScenario read_scenario(std::string_view text, std::string_view source,
 
   ReadScenario out;
   out.sources.file = std::string(source);
-  Reading reading{std::string(source), &out.sources, {}};
+  Reading reading{std::string(source), &out.sources, {}, {}};
+  for (const auto& o : overrides)
+    reading.set_by[o.substr(0, o.find('='))] = kSetPrefix + o;
   TomlReader top(root, "", reading);
   describe(top, out.scenario);
   top.finish();
