@@ -15,6 +15,7 @@
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/campaign_summary.hpp"
+#include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "process_group.hpp"
 
@@ -159,10 +160,34 @@ int run_campaign_command(const CampaignCommand& command) {
   }
   // Every rank validated the same arguments: they agree on the outcome without talking.
   const fs::path out =
-      command.out.empty() ? fs::path("out") / ("campaign-" + campaign->name()) : command.out;
+      command.out.empty()
+          ? fs::path("out") / ("campaign-" + io::safe_folder_name(campaign->name(), "scenario"))
+          : command.out;
+  // Rank 0 takes the output folder before any run (a busy or unwritable one stops everything
+  // now); every rank writes into its staging folder, which is published at the end.
+  std::unique_ptr<io::OutputFolder> folder;
+  std::string folder_error;
+  bool folder_busy = false;
+  if (root) {
+    try {
+      folder = std::make_unique<io::OutputFolder>(out);
+    } catch (const io::OutputFolderBusy& e) {
+      folder_error = e.what();
+      folder_busy = true;
+    } catch (const std::exception& e) {
+      folder_error = e.what();
+    }
+  }
+  const bool folder_failed = group.any(!folder_error.empty());
+  const bool busy = group.any(folder_busy);
+  if (folder_failed) {
+    report_error(folder_error.c_str());
+    return busy ? kBadInput : kFailure;
+  }
+  const fs::path staging = io::OutputFolder::staging_for(out);
   if (command.keep_runs) {
     io::CampaignOptions options = campaign->options();
-    options.keep_runs_dir = out / "runs";
+    options.keep_runs_dir = staging / "runs";
     campaign = std::make_unique<io::Campaign>(std::move(options));
   }
   const int threads = command.threads > 0 ? command.threads : default_threads(group);
@@ -204,7 +229,8 @@ int run_campaign_command(const CampaignCommand& command) {
         threads, group.size(), std::chrono::duration<double>(Clock::now() - start).count(),
         interrupted};
     const io::FigureReport figures =
-        io::write_campaign_outputs(out, *campaign, merged, execution, command.figures);
+        io::write_campaign_outputs(staging, *campaign, merged, execution, command.figures);
+    folder->publish();
     if (!figures.message.empty()) std::fprintf(stderr, "%s\n", figures.message.c_str());
     const io::CampaignSummary s = io::summarize_campaign(merged, campaign->vary().size());
     std::printf(

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -29,6 +30,7 @@
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/figures.hpp"
+#include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
@@ -99,8 +101,16 @@ std::string display_name(const Scenario& s, const fs::path& file) {
   return s.name.empty() ? file.stem().string() : s.name;
 }
 
+// The default output folder of a scenario: under out/, whatever its name says.
+fs::path default_out(std::string_view prefix, const Scenario& s, const fs::path& file) {
+  return fs::path("out") /
+         (std::string(prefix) + io::safe_folder_name(s.name, file.stem().string()));
+}
+
+// Flies the scenario and writes its outputs into `out` (a staging folder); `shown` is where they
+// will be once published (what the user is told).
 RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs::path& out,
-                   bool figures) {
+                   const fs::path& shown, bool figures) {
   const Scenario& s = read.scenario;
   const std::unique_ptr<sim::Run> run = io::assemble(read);
   {
@@ -140,7 +150,7 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
       sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
       r.status.reason.c_str(),
       r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "passed" : "FAILED",
-      verdict.c_str(), out.string().c_str());
+      verdict.c_str(), shown.string().c_str());
   return r;
 }
 
@@ -215,7 +225,8 @@ std::vector<std::string> channel_controllers(const std::string& spec, std::size_
 }
 
 std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::string>& sets,
-                                const std::string& list, const fs::path& out, bool figures) {
+                                const std::string& list, const fs::path& out, const fs::path& shown,
+                                bool figures) {
   std::vector<std::string> specs;
   for (std::string& spec : io::split(list, ','))
     if (!spec.empty()) specs.push_back(std::move(spec));
@@ -243,9 +254,8 @@ std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::str
   std::vector<RunSummary> runs;
   std::vector<io::ComparisonEntry> entries;
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    std::string folder = specs[i];
-    std::replace(folder.begin(), folder.end(), '/', '_');
-    runs.push_back(run_one(scenarios[i], file, out / folder, figures));
+    const std::string folder = io::safe_folder_name(specs[i], "controller");
+    runs.push_back(run_one(scenarios[i], file, out / folder, shown / folder, figures));
     const RunSummary& r = runs.back();
     entries.push_back(
         {specs[i], r.dir, sim::to_string(r.status.code), r.metrics[0], r.metrics[1], r.acceptance});
@@ -277,6 +287,8 @@ int exit_status(const std::vector<RunSummary>& runs) {
 }  // namespace
 
 int run_command_line(int argc, char** argv) {
+  // Over a file-size limit a write fails (and is reported) instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"afsmc — adaptive fuzzy sliding mode control of under-actuated systems"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("afsmc ") + AFSMC_VERSION + "\n");
@@ -384,27 +396,42 @@ int run_command_line(int argc, char** argv) {
     }
     if (run->parsed()) {
       const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
-      if (out_dir.empty()) out_dir = fs::path("out") / display_name(s.scenario, scenario_file);
-      return exit_status({run_one(s, scenario_file, out_dir, !no_figures)});
+      if (out_dir.empty()) out_dir = default_out("", s.scenario, scenario_file);
+      io::OutputFolder folder(out_dir);
+      const RunSummary r = run_one(s, scenario_file, folder.path(), out_dir, !no_figures);
+      folder.publish();
+      return exit_status({r});
     }
     if (cmp->parsed()) {
-      if (out_dir.empty()) out_dir = fs::path("out") / ("compare-" + scenario_file.stem().string());
-      return exit_status(compare(scenario_file, sets, controllers, out_dir, !no_figures));
+      if (out_dir.empty())
+        out_dir = fs::path("out") /
+                  ("compare-" + io::safe_folder_name(scenario_file.stem().string(), "scenario"));
+      io::OutputFolder folder(out_dir);
+      const auto runs =
+          compare(scenario_file, sets, controllers, folder.path(), out_dir, !no_figures);
+      folder.publish();
+      return exit_status(runs);
     }
     if (paper->parsed()) {
       if (out_dir.empty()) out_dir = fs::path("out") / "paper";
+      io::OutputFolder folder(out_dir);
       std::vector<RunSummary> runs;
       for (const char* name :
            {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
         const fs::path file = scenario_dir / (std::string(name) + ".toml");
-        runs.push_back(run_one(io::read_scenario_file(file), file, out_dir / name, !no_figures));
+        runs.push_back(run_one(io::read_scenario_file(file), file, folder.path() / name,
+                               out_dir / name, !no_figures));
       }
       const std::string md = summary_markdown(runs);
-      io::write_file_atomically(out_dir / "summary.md", md);
+      io::write_file_atomically(folder.path() / "summary.md", md);
+      folder.publish();
       std::fputs(md.c_str(), stdout);
       return exit_status(runs);
     }
   } catch (const io::ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kBadInput;
+  } catch (const io::OutputFolderBusy& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {

@@ -38,6 +38,11 @@ std::string try_scenario(const std::string& text, const std::string& source,
 Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
   if (options_.runs <= 0)
     throw CampaignError(fmt::format("--runs: must be ≥ 1, got {}", options_.runs));
+  // Every run's record is kept until the end (≈ 13 kB with its envelope samples): a bound that
+  // fits in memory, checked before anything is allocated.
+  if (options_.runs > kMaxCampaignRuns)
+    throw CampaignError(fmt::format("--runs: at most {} runs per campaign, got {}",
+                                    kMaxCampaignRuns, options_.runs));
   for (const std::string& v : options_.vary) {
     try {
       vary_.push_back(VaryKey::parse(v));

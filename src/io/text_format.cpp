@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include "afsmc_io/scenario_file.hpp"
 
@@ -63,11 +63,28 @@ std::string md_cell(std::string_view text) {
 }
 
 std::string read_text_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  constexpr std::uintmax_t kMaxBytes = 1u << 20;  // 1 MiB: a scenario is a few kB
+  const auto reject = [&](const std::string& why) {
+    throw ScenarioError(path, 0, 0, "(file)", why);
+  };
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) reject("cannot open the scenario file (no such file)");
+  if (fs::is_directory(st)) reject("is a directory, not a scenario file");
+  if (!fs::is_regular_file(st)) reject("is not a regular file (a device or a pipe?)");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) reject("cannot open the scenario file");
+  if (size == 0) reject("the scenario file is empty");
+  if (size > kMaxBytes)
+    reject(fmt::format("the scenario file has {} bytes; at most {}", size, kMaxBytes));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "(file)", "cannot open the scenario file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  if (!in) reject("cannot open the scenario file");
+  std::string text(static_cast<std::size_t>(kMaxBytes) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes) reject("the scenario file grew beyond 1 MiB while it was read");
+  return text;
 }
 
 std::string md_number(double v) {

@@ -67,3 +67,8 @@ if(AFSMC_WITH_MPI AND NOT AFSMC_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:afsmc> ${MPIEXEC_EXECUTABLE}
                    ${disturbed} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi)
 endif()
+# Output folders as one unit; bad inputs refused before anything is written.
+add_test(NAME cli.output_folder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.sh $<TARGET_FILE:afsmc>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/output_folder)
+set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)

@@ -34,15 +34,16 @@ namespace afsmc::remus {
 //! saturation of θ_d or the fin for the successive loop). They keep integrating while the
 //! reference moves: the feed-forward −ż_d/u0 ignores the angle of attack, and the integral
 //! supplies the rest (measured on depth-profile.toml: freezing them there doubled the depth IAE,
-//! 56 → 113 m·s, the vehicle lagging 0.57 m behind the schedule). s_p is computed and logged for every
-//! law. The model-based laws get the nominal reduced model Eq. (71) at the surface's u0.
+//! 56 → 113 m·s, the vehicle lagging 0.57 m behind the schedule). s_p is computed and logged for
+//! every law. The model-based laws get the nominal reduced model Eq. (71) at the surface's u0.
 class DepthChannel {
  public:
   //! Throws ParameterError naming the key of [depth] (or "vehicle.fin_limit_deg") at fault.
   DepthChannel(const DepthConfig& c, const Remus100Coefficients& nominal, double fin_limit)
       : surface_(pitch_surface(c.k1, c.k2, c.surface_u0_mps)),
         model_(nominal, c.surface_u0_mps),
-        law_(make_law(c.laws, {fin_limit, model_.g52() < 0.0 ? 1.0 : -1.0}), "pitch"),
+        direction_(model_.g52() < 0.0 ? 1.0 : -1.0),
+        law_(make_law(c.laws, {fin_limit, direction_}), "pitch"),
         u0_(c.surface_u0_mps),
         fin_limit_(fin_limit),
         integral_gain_(c.integral_gain),
@@ -97,8 +98,7 @@ class DepthChannel {
     (void)surface_integral_.add(Ts * -integral_gain_ * z_error, false);
     if (successive_)
       (void)advance(*successive_, successive_state_, outer, z_error, Ts,
-                    saturation_side(out.u_unsaturated, fin_limit_),
-                    model_.g52() < 0.0 ? 1.0 : -1.0);
+                    saturation_side(out.u_unsaturated, fin_limit_), direction_);
     return out;
   }
 
@@ -150,6 +150,7 @@ class DepthChannel {
 
   LinearSurface surface_;
   ReducedPitchModel model_;
+  double direction_;  // d = sgn(∂ṡ/∂δs) = sgn(−g52) of the nominal model: +1 with Prestero's fins
   LoggedLaw law_;
   double u0_;
   double fin_limit_;

@@ -14,6 +14,9 @@
 
 namespace afsmc::io {
 
+//! The most runs one campaign takes (their records are kept in memory to the end).
+inline constexpr std::int64_t kMaxCampaignRuns = 100000;
+
 //! A campaign that cannot start (bad --runs, --vary, --set or scenario): nothing has run and
 //! nothing has been written. what() names the argument.
 class CampaignError : public std::invalid_argument {

@@ -23,7 +23,8 @@ void append_number(std::string& out, double v);
 //! A Markdown table cell: pipes escaped, line breaks flattened.
 [[nodiscard]] std::string md_cell(std::string_view text);
 
-//! The scenario file's text; ScenarioError ("(file)") when it cannot be read.
+//! The scenario file's text. ScenarioError (key "(file)") for a file that does not exist, a
+//! directory, a device or pipe, an empty file, or one over 1 MiB.
 [[nodiscard]] std::string read_text_file(const std::string& path);
 
 //! A Markdown table number: 4 significant digits, "—" where there is none.
