@@ -10,6 +10,9 @@ add_library(afsmc::io ALIAS afsmc_io)
 set_target_properties(afsmc_io PROPERTIES EXPORT_NAME io)
 target_include_directories(afsmc_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
                                            $<INSTALL_INTERFACE:include>)
+# toml++ is compiled header-only into scenario_reader.cpp (its checks made errors; decisions.md):
+# its headers only, not the shared library.
+target_include_directories(
+  afsmc_io SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(afsmc_io PUBLIC afsmc::sim
-                               PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb
-                                       $<BUILD_INTERFACE:afsmc_build_flags>)
+                               PRIVATE fmt::fmt TBB::tbb $<BUILD_INTERFACE:afsmc_build_flags>)

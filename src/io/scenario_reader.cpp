@@ -2,6 +2,34 @@
 // (schema::Visitor). Every error names the file (or the --set argument), line, column and the
 // full key path.
 #include <fmt/format.h>
+
+#include <stdexcept>
+
+// toml++ 3.3 has two known paths to undefined behaviour (upstream marzer/tomlplusplus #190, #295,
+// fixed after 3.3 by PR #305): "[\n" fails an internal assertion, and a non-ASCII character
+// outside a string ("a = 1¡") reaches __builtin_unreachable in its Unicode tables. It is
+// compiled here, header-only, with its assertions made errors the reader reports (in the shared
+// library Debian ships they are compiled out), and the text is checked first for non-ASCII
+// characters outside strings and comments (never valid TOML 1.0), so that toml++ never classifies
+// one. docs/decisions.md.
+namespace afsmc::io::detail {
+struct TomlInternalError : std::logic_error {
+  using std::logic_error::logic_error;
+};
+[[noreturn]] inline void toml_internal_error(const char* what) {
+  throw TomlInternalError(what);
+}
+}  // namespace afsmc::io::detail
+#define TOML_HEADER_ONLY 1
+#define TOML_EXCEPTIONS 1
+#include <toml++/impl/preprocessor.h>
+#undef TOML_ASSERT
+#define TOML_ASSERT(expr) \
+  ((expr) ? static_cast<void>(0) : ::afsmc::io::detail::toml_internal_error("assertion " #expr))
+#undef TOML_ASSERT_ASSUME
+#define TOML_ASSERT_ASSUME(expr) TOML_ASSERT(expr)
+#undef TOML_UNREACHABLE
+#define TOML_UNREACHABLE ::afsmc::io::detail::toml_internal_error("an unreachable point")
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -435,6 +463,64 @@ class TomlReader final : public schema::Visitor {
   std::string condition_;
 };
 
+// TOML 1.0 has non-ASCII characters only in strings and comments: the first one elsewhere is a
+// syntax error, reported here before toml++ sees it (see the top of this file).
+void check_ascii_outside_strings(std::string_view text, std::string_view source) {
+  int line = 1, column = 1;
+  std::size_t i = 0;
+  const auto advance = [&](std::size_t n) {
+    for (std::size_t k = 0; k < n && i < text.size(); ++k, ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+        ++column;  // one per code point
+      }
+    }
+  };
+  const auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  // Skips to just past `close` (a string's end), honouring backslash escapes when `escapes`;
+  // a single-line string also ends at a line break (toml++ then reports it).
+  const auto skip_string = [&](std::string_view close, bool escapes, bool multiline) {
+    while (i < text.size()) {
+      if (escapes && text[i] == '\\') {
+        advance(2);
+      } else if (starts(close)) {
+        advance(close.size());
+        return;
+      } else if (!multiline && text[i] == '\n') {
+        return;
+      } else {
+        advance(1);
+      }
+    }
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n')
+        advance(1);
+    } else if (starts(R"(""")")) {
+      advance(3);
+      skip_string(R"(""")", true, true);
+    } else if (starts("'''")) {
+      advance(3);
+      skip_string("'''", false, true);
+    } else if (c == '"') {
+      advance(1);
+      skip_string("\"", true, false);
+    } else if (c == '\'') {
+      advance(1);
+      skip_string("'", false, false);
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      throw ScenarioError(std::string(source), line, column, "(syntax)",
+                          "a non-ASCII character outside a string or comment");
+    } else {
+      advance(1);
+    }
+  }
+}
+
 // --set key.path=value, inserted into the document before it is read.
 void apply_override(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -464,11 +550,13 @@ void apply_override(toml::table& root, const std::string& assignment) {
   // names its source).
   toml::table parsed;
   try {
-    parsed = toml::parse("value = " + value, where);
-  } catch (const toml::parse_error&) {
+    const std::string text = "value = " + value;
+    check_ascii_outside_strings(text, where);
+    parsed = toml::parse(text, where);
+  } catch (const std::exception&) {  // not TOML (toml::parse_error, or ScenarioError above)
     try {
       parsed = toml::parse("value = " + quoted_string(value), where);
-    } catch (const toml::parse_error&) {
+    } catch (const std::exception&) {
       parsed = toml::parse("value = \"\"", where);
       parsed.insert_or_assign("value", value);
     }
@@ -480,6 +568,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
 
 ReadScenario read_scenario(std::string_view text, std::string_view source,
                            const std::vector<std::string>& overrides) {
+  check_ascii_outside_strings(text, source);
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -488,6 +577,10 @@ ReadScenario read_scenario(std::string_view text, std::string_view source,
     throw ScenarioError(at.path ? *at.path : std::string(source), static_cast<int>(at.begin.line),
                         static_cast<int>(at.begin.column), "(syntax)",
                         std::string(e.description()));
+  } catch (const detail::TomlInternalError& e) {
+    throw ScenarioError(std::string(source), 0, 0, "(syntax)",
+                        fmt::format("not valid TOML (the parser's internal check failed: {})",
+                                    e.what()));
   }
   for (const auto& o : overrides)
     apply_override(root, o);

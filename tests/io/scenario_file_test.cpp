@@ -201,6 +201,26 @@ TEST(ScenarioFile, DidYouMeanForNearMissKeys) {
   }
 }
 
+// toml++ 3.3's two known paths to undefined behaviour (upstream #190, #295) are errors here, not
+// UB: this test runs in the ASan/UBSan build too.
+TEST(ScenarioFile, TomlParserDefectsAreSyntaxErrors) {
+  for (const char* text : {"[\n", "a = 1\xc2\xa1", "[depth]\nk1 = 0.2\xc2\xa0\n", "[\xc3\xa9]\n"}) {
+    try {
+      (void)parse_scenario(text, "defect.toml");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.key(), "(syntax)") << e.what();
+      EXPECT_EQ(e.file(), "defect.toml");
+    }
+  }
+  // Non-ASCII text where TOML allows it is read.
+  const Scenario s = parse_scenario("# \xc3\xa7\nname = \"D\xc3\xa9p\"\ndescription = '''\xc3\xbc'''\n", "ok.toml");
+  EXPECT_EQ(s.name, "D\xc3\xa9p");
+  EXPECT_EQ(s.description, "\xc3\xbc");
+  // --set values go through the same check.
+  EXPECT_EQ(parse_scenario("", "set.toml", {"name=caf\xc3\xa9"}).name, "caf\xc3\xa9");
+}
+
 TEST(ScenarioFile, MissingFileIsAnErrorNamingIt) {
   try {
     (void)afsmc::io::load_scenario("/no/such/scenario.toml");
