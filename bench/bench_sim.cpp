@@ -18,6 +18,7 @@
 #include "afsmc/make_run.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
+#include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
 namespace {
@@ -100,5 +101,46 @@ BENCHMARK(BM_Campaign)
     ->Args({128, 2, 20})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+}  // namespace
+
+namespace {
+
+// trajectory.csv: the writer per row (38 columns of paper-disturbed), against the formatting it
+// replaced (fmt's "{}" per number into a growing string) as the reference in the same run.
+const afsmc::Trajectory& flown_trajectory() {
+  static const auto run = [] {
+    auto r = afsmc::io::prepare_run(scenario_path("paper-disturbed.toml"));
+    r->run();
+    return r;
+  }();
+  return run->trajectory();
+}
+
+void BM_TrajectoryCsv(benchmark::State& bench) {
+  const afsmc::Trajectory& t = flown_trajectory();
+  for (auto _ : bench)
+    benchmark::DoNotOptimize(afsmc::io::trajectory_csv(t));
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(t.rows()));
+}
+BENCHMARK(BM_TrajectoryCsv)->Unit(benchmark::kMillisecond);
+
+void BM_TrajectoryCsvFmtReference(benchmark::State& bench) {
+  const afsmc::Trajectory& t = flown_trajectory();
+  for (auto _ : bench) {
+    std::string out;
+    out.reserve(t.rows() * t.columns() * 12 + 512);
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      for (std::size_t c = 0; c < t.columns(); ++c) {
+        if (c) out += ',';
+        fmt::format_to(std::back_inserter(out), "{}", t.at(r, c));
+      }
+      out += '\n';
+    }
+    benchmark::DoNotOptimize(out);
+  }
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(t.rows()));
+}
+BENCHMARK(BM_TrajectoryCsvFmtReference)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <vector>
 
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
@@ -77,16 +78,20 @@ void channel_json(std::string& out, const sim::Run& run, std::size_t c) {
 
 std::string trajectory_csv(const Trajectory& trajectory) {
   std::string out;
-  out.reserve(trajectory.rows() * trajectory.columns() * 12 + 512);
   for (std::size_t c = 0; c < trajectory.columns(); ++c)
     out += (c ? "," : "") + trajectory.names()[c];
   out += '\n';
+  // Each row into one buffer (no allocation per number), then appended.
+  std::vector<char> row(trajectory.columns() * (kMaxNumberChars + 1) + 1);
+  out.reserve(out.size() + trajectory.rows() * trajectory.columns() * 20);
   for (std::size_t r = 0; r < trajectory.rows(); ++r) {
+    char* p = row.data();
     for (std::size_t c = 0; c < trajectory.columns(); ++c) {
-      if (c) out += ',';
-      append_number(out, trajectory.at(r, c));
+      if (c) *p++ = ',';
+      p = write_number(p, trajectory.at(r, c));
     }
-    out += '\n';
+    *p++ = '\n';
+    out.append(row.data(), p);
   }
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,12 +13,14 @@
 
 namespace afsmc::io {
 
+char* write_number(char* out, double v) noexcept {
+  if (std::isnan(v)) return std::copy_n("nan", 3, out);
+  return std::to_chars(out, out + kMaxNumberChars, v).ptr;  // shortest round-trip
+}
+
 void append_number(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";
-  } else {
-    fmt::format_to(std::back_inserter(out), "{}", v);
-  }
+  char buffer[kMaxNumberChars];
+  out.append(buffer, write_number(buffer, v));
 }
 
 std::string json_number(double v) {

@@ -6,8 +6,15 @@
 
 namespace afsmc::io {
 
-//! Appends v in shortest round-trip form (equal runs give equal bytes), "nan" for NaN: the number
-//! format of trajectory.csv, runs.csv and comparison.csv.
+//! The most characters write_number writes ("-2.2250738585072014e-308" and a margin).
+inline constexpr std::size_t kMaxNumberChars = 32;
+
+//! Writes v in shortest round-trip form (std::to_chars; equal runs give equal bytes), "nan" for
+//! NaN, into out[0, kMaxNumberChars); returns the end. The number format of trajectory.csv,
+//! runs.csv and comparison.csv. Allocates nothing.
+char* write_number(char* out, double v) noexcept;
+
+//! Appends write_number's text of v.
 void append_number(std::string& out, double v);
 
 //! A JSON number in shortest round-trip form; null for NaN and ±∞ (JSON has neither).
