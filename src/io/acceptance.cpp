@@ -65,11 +65,13 @@ Acceptance evaluate_acceptance(const sim::Run& run) {
     r.final_error = t.empty() ? kNaN : error(t.size() - 1);
     r.max_settled_error = std::isfinite(spec.settle_s) ? 0.0 : kNaN;
     r.held_from_s = kNaN;
+    bool judged = false;  // a run with no sample in any steady stretch has not held anything
     for (const TimeInterval& stretch : steady_stretches(run.transitions(c))) {
       // Samples of the stretch: begin ≤ t < end.
       const auto first = std::lower_bound(t.begin(), t.end(), stretch.begin) - t.begin();
       const auto last = std::lower_bound(t.begin(), t.end(), stretch.end) - t.begin();
       if (first >= last) continue;
+      judged = true;
       double held = kNaN;
       for (auto i = last; i-- > first;) {
         if (!(std::abs(error(static_cast<std::size_t>(i))) <= r.tolerance)) break;
@@ -85,6 +87,7 @@ Acceptance evaluate_acceptance(const sim::Run& run) {
                 std::max(r.max_settled_error, std::abs(error(static_cast<std::size_t>(i))));
       r.held_from_s = held;
     }
+    if (!judged) r.passed = false;
     for (const double v : u)
       r.max_abs_actuator = std::max(r.max_abs_actuator, std::abs(v));
     if (!(r.max_abs_actuator <= ch.actuator_limit * (1.0 + 1e-12))) r.passed = false;

@@ -26,6 +26,12 @@ add_test(NAME cli.diverged_exit_3
          COMMAND ${expect} 3 "diverged" $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml
                  --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/diverged --set depth.controller=fixed
                  --set depth.fixed.deflection_deg=13 --set vehicle.coefficients.Mqq=0 --set vehicle.coefficients.Muq=20)
+# A non-finite value is never data: s_pitch = -inf from the first sample ends the run (exit 3)
+# before any row is written.
+add_test(NAME cli.non_finite_is_divergence
+         COMMAND ${expect} 3 "diverged at t = 0.00 s: s_pitch is not finite" $<TARGET_FILE:afsmc> run
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --no-figures
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/non_finite --set depth.k1=1e308)
 add_test(NAME cli.reproducible_outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproducible_outputs.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/repro)

@@ -139,6 +139,33 @@ TEST(SampledLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   EXPECT_FALSE(loop.step());  // stays stopped
 }
 
+// u = NaN from t = 2 s on: the run stops there, and no row holds a non-finite value.
+struct NanAfterTwoSeconds {
+  double last = 0;
+  double step(double t, double x, std::span<const ReferenceSample>, double) noexcept {
+    return last = t >= 2.0 ? std::nan("") : -x;
+  }
+  void columns(std::vector<std::string>& n) const { n.emplace_back("u_p"); }
+  void log(double*& row) const noexcept { *row++ = last; }
+  void report(std::size_t, afsmc::ReportSink&) const {}
+};
+
+TEST(SampledLoop, ANonFiniteCommandEndsTheRunAtTheLastFiniteRow) {
+  afsmc::sim::SampledLoop<FirstOrderPlant, NanAfterTwoSeconds> loop(
+      FirstOrderPlant(1.0, 1.0, 1.0), NanAfterTwoSeconds{}, {afsmc::ConstantReference{0.0}},
+      timing(10.0, 0.01, 0.01, 0.01));
+  loop.run();
+  EXPECT_EQ(loop.status().code, RunStatus::Code::diverged);
+  EXPECT_EQ(loop.status().reason, "the command is not finite");
+  EXPECT_NEAR(loop.status().t, 2.0, 1e-9);
+  const auto& tr = loop.trajectory();
+  ASSERT_GT(tr.rows(), 150U);
+  for (std::size_t c = 0; c < tr.columns(); ++c)
+    for (const double v : tr.column(c))
+      EXPECT_TRUE(std::isfinite(v)) << tr.names()[c];
+  EXPECT_LT(tr.column("t").back(), 2.0);
+}
+
 TEST(SampledLoop, TimingNamesTheKeyAtFault) {
   const auto key = [](afsmc::sim::SimulationConfig s) {
     try {
@@ -213,7 +240,8 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   for (std::size_t i = 1; i < ds.size(); ++i)
     EXPECT_DOUBLE_EQ(ds[i], cmd[i]);
   EXPECT_DOUBLE_EQ(cmd[3], afsmc::deg2rad(3.0));
-  EXPECT_TRUE(std::isnan(sim->trajectory().column("kappa_pitch")[3]));  // no κ̂ without AFSMC
+  EXPECT_FALSE(sim->trajectory().has("kappa_pitch"));  // no κ̂ without AFSMC
+  EXPECT_TRUE(sim->trajectory().has("kappa_yaw"));
 }
 
 TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {

@@ -76,7 +76,7 @@ inline void describe(schema::Visitor& v, AfsmcConfig& a) {
 }
 
 //! AFSMC on the channel's sliding variable (Eqs. (49), (54)–(56); control/afsmc_channel.hpp).
-//! Logs the adapted singletons B̂ as b_SUFFIX_0 …; κ̂ goes into the channel's kappa column.
+//! Logs κ̂ as used at the sample (kappa_SUFFIX) and the adapted singletons B̂ (b_SUFFIX_0 …).
 class AfsmcLaw {
  public:
   using Config = AfsmcConfig;
@@ -103,19 +103,22 @@ class AfsmcLaw {
     renamed("", {{"partition.centres", "centres"}, {"partition.widths", "widths"}},
             [&] { params_.validate(); });
     state_ = initial_state(params_);
+    kappa_used_ = state_.kappa_hat;
   }
 
   LawOutput step(const LawInput& in, double Ts) noexcept {
-    const double kappa = state_.kappa_hat;
+    kappa_used_ = state_.kappa_hat;
     const AfsmcOutput out = afsmc::step(params_, state_, in.s, Ts);
-    return {out.u, out.u_unsaturated, kappa};
+    return {out.u, out.u_unsaturated};
   }
 
   void columns(std::vector<std::string>& names, std::string_view suffix) const {
+    names.push_back("kappa_" + std::string(suffix));
     for (int i = 0; i < params_.rules(); ++i)
       names.push_back("b_" + std::string(suffix) + "_" + std::to_string(i));
   }
   void log(double*& row) const noexcept {
+    *row++ = kappa_used_;
     for (Eigen::Index i = 0; i < state_.b_hat.size(); ++i)
       *row++ = state_.b_hat[i];
   }
@@ -151,6 +154,7 @@ class AfsmcLaw {
 
   AfsmcParameters params_;
   AfsmcState state_;
+  double kappa_used_;  // κ̂ of the last sample, before it adapted
 };
 
 }  // namespace afsmc

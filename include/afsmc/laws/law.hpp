@@ -73,7 +73,6 @@ struct LawInput {
 struct LawOutput {
   double u = 0;              //!< command for [t_k, t_k + Ts), saturated to ±u_max
   double u_unsaturated = 0;  //!< before the saturation (for an outer loop's anti-windup)
-  double kappa = std::numeric_limits<double>::quiet_NaN();  //!< κ̂ used (adaptive laws)
 };
 
 //! What a channel tells a law when it is built.

@@ -10,8 +10,8 @@
 namespace afsmc {
 
 //! A channel's law and what every channel logs of it, whatever the plant: the sliding variable
-//! s_SUFFIX it computed, the κ̂_SUFFIX it used (NaN for a law without one), then the law's own
-//! columns. SUFFIX names the channel's surface ("pitch", "yaw").
+//! s_SUFFIX it was given, then the law's own columns (κ̂ and B̂ for AFSMC). SUFFIX names the
+//! channel's surface ("pitch", "yaw").
 class LoggedLaw {
  public:
   LoggedLaw(ChannelLaw law, std::string suffix)
@@ -19,20 +19,16 @@ class LoggedLaw {
 
   //! Runs the law on `in` over Ts and remembers what is logged.
   LawOutput step(const LawInput& in, double Ts) noexcept {
-    const LawOutput out = afsmc::step(law_, in, Ts);
     s_ = in.s;
-    kappa_ = out.kappa;
-    return out;
+    return afsmc::step(law_, in, Ts);
   }
 
   void columns(std::vector<std::string>& names) const {
     names.push_back("s_" + suffix_);
-    names.push_back("kappa_" + suffix_);
     afsmc::columns(law_, names, suffix_);
   }
   void log(double*& row) const noexcept {
     *row++ = s_;
-    *row++ = kappa_;
     afsmc::log(law_, row);
   }
   //! "controller": the law's name, then the law's own report.
@@ -48,7 +44,6 @@ class LoggedLaw {
   ChannelLaw law_;
   std::string suffix_;
   double s_ = std::numeric_limits<double>::quiet_NaN();
-  double kappa_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace afsmc

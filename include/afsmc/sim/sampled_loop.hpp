@@ -92,7 +92,9 @@ concept Autopilot = requires(A& a, const A& ca, const typename P::Measurement& m
 //! the autopilot's columns. The command is then held (ZOH) over [t_k, t_k + Ts) while the plant
 //! is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and disturbances advancing
 //! every h. After the last step t_N = duration the final sample is logged and the run finishes;
-//! a non-finite state or the plant's own divergence check stops it. step() allocates nothing.
+//! a non-finite state, command or logged value (a row with one is not written: the log ends at the
+//! last finite row), or the plant's own divergence check, stops it. step() allocates nothing
+//! (but for the reason of a divergence).
 template <Plant P, Autopilot<P> A>
 class SampledLoop {
  public:
@@ -127,9 +129,14 @@ class SampledLoop {
       r[c] = sample(references_[c], t);
     const auto measured = plant_.measure(x_);
     const auto command = autopilot_.step(t, measured, r, timing_.Ts);
+    if (!all_finite(command)) return stop(t, "the command is not finite");
+    if (k_ % timing_.log_every == 0 || k_ == timing_.steps) {
+      // A non-finite value is never data: the run ends at the last finite row.
+      if (const char* column = log(t, command, r))
+        return stop(t, std::string(column) + " is not finite");
+    }
     for (std::size_t c = 0; c < C; ++c)
       metrics_[c].update(t, timing_.Ts, plant_.output(x_, c), r[c].value, plant_.actuator(c));
-    if (k_ % timing_.log_every == 0 || k_ == timing_.steps) log(t, command, r);
 
     if (k_ == timing_.steps) {
       status_ = {RunStatus::Code::finished, t, {}};
@@ -187,16 +194,33 @@ class SampledLoop {
             spec.angle,           spec.actuator_limit};
   }
 
-  void log(double t, const typename P::Command& command,
-           const std::array<ReferenceSample, C>& r) noexcept {
+  // Writes the row of t_k and appends it; the name of a non-finite column instead (nothing
+  // appended).
+  const char* log(double t, const typename P::Command& command,
+                  const std::array<ReferenceSample, C>& r) noexcept {
     double* row = row_.data();
     *row++ = t;
     plant_.log(x_, command, row);
     for (std::size_t c = 0; c < C; ++c)
       *row++ = r[c].value;
     autopilot_.log(row);
+    for (std::size_t i = 0; i < row_.size(); ++i)
+      if (!std::isfinite(row_[i])) return trajectory_.names()[i].c_str();
     (void)trajectory_.append_row(row_);
+    return nullptr;
   }
+
+  // Ends the run as diverged at t with `why` (the one allocation of such a run); false.
+  bool stop(double t, std::string why) noexcept {
+    status_ = {RunStatus::Code::diverged, t, std::move(why)};
+    return false;
+  }
+
+  template <class D>
+  static bool all_finite(const Eigen::DenseBase<D>& v) noexcept {
+    return v.allFinite();
+  }
+  static bool all_finite(double v) noexcept { return std::isfinite(v); }
 
   P plant_;
   A autopilot_;
