@@ -26,6 +26,7 @@
 
 #include "afsmc/plant/trim.hpp"
 #include "afsmc/remus/assemble.hpp"
+#include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/comparison.hpp"
@@ -363,6 +364,23 @@ int run_command_line(int argc, char** argv) {
   bool campaign_no_figures = false;
   campaign->add_flag("--no-figures", campaign_no_figures, "write the data only");
 
+  // An unknown command gets a suggestion (CLI11 would only say it was not expected).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      names.push_back(sub->get_name());
+    const std::string given = argv[1];
+    if (std::find(names.begin(), names.end(), given) == names.end()) {
+      const std::string hint = did_you_mean(given, names);
+      std::string list;
+      for (const std::string& n : names)
+        list += (list.empty() ? "" : ", ") + n;
+      std::fprintf(
+          stderr, "error: '%s' is not a command%s (the commands: %s; see --help)\n", given.c_str(),
+          hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint).c_str(), list.c_str());
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

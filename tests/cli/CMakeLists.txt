@@ -19,6 +19,8 @@ add_test(NAME cli.bad_set COMMAND ${expect} 2 "--set depth\\.k1=-2: depth\\.k1: 
          $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --set depth.k1=-2)
 add_test(NAME cli.unknown_option COMMAND ${expect} 2 "" $<TARGET_FILE:afsmc> run --frobnicate)
 add_test(NAME cli.no_command COMMAND ${expect} 2 "" $<TARGET_FILE:afsmc>)
+add_test(NAME cli.unknown_command COMMAND ${expect} 2 "'rnu' is not a command; did you mean 'run'" $<TARGET_FILE:afsmc> rnu x.toml)
+add_test(NAME cli.version COMMAND ${expect} 0 "^afsmc [0-9]+\\.[0-9]+\\.[0-9]+$" $<TARGET_FILE:afsmc> --version)
 add_test(NAME cli.help COMMAND ${expect} 0 "paper +reproduce" $<TARGET_FILE:afsmc> --help)
 add_test(NAME cli.check_prints_resolved
          COMMAND ${expect} 0 "alpha1 = 10\\.0" $<TARGET_FILE:afsmc> check ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml)

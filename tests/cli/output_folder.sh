@@ -17,7 +17,7 @@ grep -q 'duration_s = 5.0' d/scenario.resolved.toml || fail "not the second run'
 test -z "$(ls -A . | grep -v '^d$' | grep -v '^\.d\.lock$')" || fail "left behind: $(ls -A .)"
 
 # A second process on the same folder fails at once, and the first one's outputs are whole.
-"$afsmc" campaign "$scenario" --runs 400 --threads 1 --no-figures --out c --set simulation.duration_s=20 > c.log 2>&1 &
+"$afsmc" campaign "$scenario" --runs 250 --threads 1 --no-figures --out c --set simulation.duration_s=20 > c.log 2>&1 &
 first=$!
 for _ in $(seq 1 50); do [ -d .c.staging ] && break; sleep 0.1; done
 test -d .c.staging || fail "the campaign did not start writing"
@@ -26,7 +26,7 @@ test "$status" -eq 2 || fail "a second process on a busy folder exited $status: 
 grep -q "another afsmc process is writing this output folder" <<<"$out" || fail "message: $out"
 wait "$first" || fail "the campaign failed: $(cat c.log)"
 test -f c/runs.csv && test -f c/summary.json || fail "the campaign's outputs are incomplete"
-test "$(wc -l < c/runs.csv)" -eq 401 || fail "runs.csv is not the campaign's"
+test "$(wc -l < c/runs.csv)" -eq 251 || fail "runs.csv is not the campaign's"
 
 # SIGKILL mid-way: nothing complete-looking at the target; the next run cleans the leftovers.
 "$afsmc" campaign "$scenario" --runs 5000 --threads 1 --no-figures --keep-runs --out k --set simulation.duration_s=20 > /dev/null 2>&1 &
@@ -37,6 +37,12 @@ test ! -e k || fail "a killed campaign left a complete-looking folder"
 "$afsmc" run "$scenario" --out k --no-figures --set simulation.duration_s=5 > /dev/null || fail "run after kill"
 test ! -e .k.staging || fail "the killed campaign's staging folder was left"
 test -f k/trajectory.csv && test ! -e k/runs || fail "k holds a mix"
+
+# Over a file-size limit (SIGXFSZ ignored): the write fails, exit 1 with the reason, nothing left.
+o=$( (ulimit -f 500; "$afsmc" run "$scenario" --no-figures --out f) 2>&1); s=$?
+test "$s" -eq 1 || fail "under a file-size limit: exit $s: $o"
+grep -q "File too large" <<<"$o" || fail "message: $o"
+test ! -e f && test ! -e .f.staging || fail "a partial folder was left under the limit"
 
 # A scenario's name never writes outside out/.
 printf 'name = "../../escaped"\n[simulation]\nduration_s = 2.0\n' > evil.toml
