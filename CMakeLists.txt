@@ -7,6 +7,11 @@ option(AFSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(AFSMC_BUILD_EXAMPLES "Build the numbered examples (run as tests)" ON)
 option(AFSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(AFSMC_FUZZ "Build the scenario fuzzer (libFuzzer: clang; preset fuzz, docs/fuzzing.md)" OFF)
+if(AFSMC_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND AFSMC_BUILD_TESTS))
+  message(FATAL_ERROR "AFSMC_FUZZ needs clang (libFuzzer) and AFSMC_BUILD_TESTS; the compiler "
+                      "is ${CMAKE_CXX_COMPILER_ID}: use cmake --preset fuzz (clang++-14)")
+endif()
 # MPI campaigns (`mpirun -n P afsmc campaign ...`): on by default when an MPI is installed.
 # Only MPI's C API is used (its C++ bindings are deprecated); FindMPI needs C for it.
 include(CheckLanguage)

@@ -195,7 +195,7 @@ int run_campaign_command(const CampaignCommand& command) {
 
   StopSignalGuard stop_signals;
   std::atomic<std::int64_t> completed{0};
-  std::vector<io::RunRecord> records;
+  io::CampaignResults results;
   std::string error;
   const Clock::time_point start = Clock::now();
   {
@@ -206,7 +206,7 @@ int run_campaign_command(const CampaignCommand& command) {
                            : campaign->name(),
           range.size(), completed);
     try {
-      records = io::run_campaign(*campaign, range, {threads, &g_interrupted, &completed});
+      results = io::run_campaign(*campaign, range, {threads, &g_interrupted, &completed});
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -214,9 +214,22 @@ int run_campaign_command(const CampaignCommand& command) {
   // Every rank takes part in the collectives, whatever happened to its runs.
   const bool failed = group.any(!error.empty());
   const bool interrupted = group.any(g_interrupted.load());
-  std::string bytes;
-  io::encode_records(records, bytes);
-  std::string all = group.gather(bytes);
+  // Rank 0 gets every rank's results (a group of one keeps its own: no copy).
+  if (group.size() > 1) {
+    std::string bytes;
+    results.encode(bytes);
+    results = {};
+    std::string all = group.gather(bytes);
+    bytes = {};
+    if (root && !failed) {
+      try {
+        results = io::CampaignResults::decode(all);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return kFailure;
+      }
+    }
+  }
   if (failed) {
     if (!error.empty()) std::fprintf(stderr, "error (rank %d): %s\n", group.rank(), error.c_str());
     return kFailure;
@@ -224,7 +237,7 @@ int run_campaign_command(const CampaignCommand& command) {
   if (!root) return interrupted ? kInterrupted : kOk;
 
   try {
-    const std::vector<io::RunRecord> merged = io::decode_records(all);
+    const io::CampaignResults& merged = results;
     const io::CampaignExecution execution{
         threads, group.size(), std::chrono::duration<double>(Clock::now() - start).count(),
         interrupted};
@@ -232,7 +245,7 @@ int run_campaign_command(const CampaignCommand& command) {
         io::write_campaign_outputs(staging, *campaign, merged, execution, command.figures);
     folder->publish();
     if (!figures.message.empty()) std::fprintf(stderr, "%s\n", figures.message.c_str());
-    const io::CampaignSummary s = io::summarize_campaign(merged, campaign->vary().size());
+    const io::CampaignSummary s = io::summarize_campaign(merged);
     std::printf(
         "campaign %s: %lld of %lld runs%s: %lld finished (%lld failed the acceptance), %lld "
         "diverged, %lld bad input; %.2f s on %d thread%s × %d process%s; outputs in %s\n",

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
+#include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/figures.hpp"
 #include "afsmc_io/output_folder.hpp"
@@ -95,7 +97,9 @@ struct RunSummary {
   std::vector<ChannelMetricsResult> metrics;  // per channel
   std::vector<double> final_kappa;            // per channel (NaN: not adaptive)
   fs::path dir;
-  std::vector<double> disturbance;  // the plant's disturbance columns, one after the other
+  std::uint64_t disturbance = 0;  // digest of the plant's disturbance columns
+  std::int64_t rows = 0;          // rows logged
+  std::vector<sim::ChannelSpec> channels;
 };
 
 std::string display_name(const Scenario& s, const fs::path& file) {
@@ -108,39 +112,53 @@ fs::path default_out(std::string_view prefix, const Scenario& s, const fs::path&
          (std::string(prefix) + io::safe_folder_name(s.name, file.stem().string()));
 }
 
+// Waits for the figures `figures` draws in the background (one gnuplot per folder, started as
+// each folder is written); one line on stderr about them.
+void wait_for_figures(io::FigureRenderer& figures, const char* what,
+                      std::chrono::steady_clock::time_point since) {
+  std::fprintf(stderr, "figures: %s …", what);
+  const std::vector<io::FigureReport> reports = figures.wait();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  std::fprintf(stderr, " done: %s\n", io::figure_summary(reports, s).c_str());
+}
+
 // Flies the scenario and writes its outputs into `out` (a staging folder); `shown` is where they
-// will be once published (what the user is told).
+// will be once published (what the user is told). With `figures`, its figures are drawn there.
 RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs::path& out,
-                   const fs::path& shown, bool figures) {
+                   const fs::path& shown, io::FigureRenderer* figures) {
   const Scenario& s = read.scenario;
   const std::unique_ptr<sim::Run> run = io::assemble(read);
+  const std::span<const std::string> disturbance = run->disturbance_columns();
+  io::ColumnDigest digest({disturbance.begin(), disturbance.end()});
+  run->attach(digest);
+  io::RunWriter writer(out, *run);
   {
     Progress progress;
     progress.label = display_name(s, file);
     run->run([&](double f) { progress(f); });
   }
-  io::write_run_outputs(out, *run, s);
+  writer.finish(*run, s);
   if (figures) {
-    // Columns that hold no value in this run (κ̂ of a non-adaptive controller) get no figure.
-    std::vector<std::string> columns;
-    for (const auto& name : run->trajectory().names()) {
-      const auto values = run->trajectory().column(name);
-      if (std::any_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); }))
-        columns.push_back(name);
-    }
-    const auto report = io::write_run_figures(out, columns, s.name);
-    if (!report.message.empty()) std::fprintf(stderr, "%s\n", report.message.c_str());
+    const std::vector<std::string> columns(run->columns().begin(), run->columns().end());
+    io::FigureSet set = io::run_figure_set(out, columns, io::figure_options(s));
+    set.shown = shown / "figures";
+    figures->add(std::move(set));
   }
-  RunSummary r{s.name, run->status(), io::evaluate_acceptance(*run), {}, {}, out, {}};
+  RunSummary r{s.name,
+               run->status(),
+               io::evaluate_acceptance(*run),
+               {},
+               {},
+               out,
+               digest.hash(),
+               digest.rows(),
+               {}};
   for (std::size_t c = 0; c < run->channel_count(); ++c) {
+    r.channels.push_back(run->channel(c));
     r.metrics.push_back(run->metrics(c));
     ReportedNumber kappa("final_kappa");
     run->report(c, kappa);
     r.final_kappa.push_back(kappa.value());
-  }
-  for (const std::string& c : run->disturbance_columns()) {
-    const auto column = run->trajectory().column(c);
-    r.disturbance.insert(r.disturbance.end(), column.begin(), column.end());
   }
   std::string verdict;
   for (const io::ChannelAcceptance& c : r.acceptance.channels)
@@ -227,7 +245,7 @@ std::vector<std::string> channel_controllers(const std::string& spec, std::size_
 
 std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::string>& sets,
                                 const std::string& list, const fs::path& out, const fs::path& shown,
-                                bool figures) {
+                                io::FigureRenderer* figures) {
   std::vector<std::string> specs;
   for (std::string& spec : io::split(list, ','))
     if (!spec.empty()) specs.push_back(std::move(spec));
@@ -258,10 +276,9 @@ std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::str
     const std::string folder = io::safe_folder_name(specs[i], "controller");
     runs.push_back(run_one(scenarios[i], file, out / folder, shown / folder, figures));
     const RunSummary& r = runs.back();
-    entries.push_back(
-        {specs[i], r.dir, sim::to_string(r.status.code), r.metrics[0], r.metrics[1], r.acceptance});
-    if (runs.size() > 1 && runs.front().disturbance.size() == r.disturbance.size() &&
-        runs.front().disturbance != r.disturbance)
+    entries.push_back({specs[i], r.dir, sim::to_string(r.status.code), r.metrics[0], r.metrics[1],
+                       r.acceptance, r.channels});
+    if (runs.size() > 1 && runs.front().rows == r.rows && runs.front().disturbance != r.disturbance)
       throw std::runtime_error(
           "the disturbance differs between controllers: the comparison is void");
   }
@@ -271,9 +288,9 @@ std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::str
   io::write_file_atomically(out / "comparison.md", md);
   if (figures) {
     const fs::path dir = out / "figures";
-    const auto report =
-        io::render_figure_scripts(dir, io::overlay_scripts(dir, scenario_name, entries));
-    if (!report.message.empty()) std::fprintf(stderr, "%s\n", report.message.c_str());
+    figures->add(
+        {dir, io::overlay_scripts(dir, scenario_name, entries, io::figure_options(base.scenario)),
+         shown / "figures"});
   }
   std::fputs(md.c_str(), stdout);
   return runs;
@@ -416,7 +433,12 @@ int run_command_line(int argc, char** argv) {
       const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
       if (out_dir.empty()) out_dir = default_out("", s.scenario, scenario_file);
       io::OutputFolder folder(out_dir);
-      const RunSummary r = run_one(s, scenario_file, folder.path(), out_dir, !no_figures);
+      const auto start = std::chrono::steady_clock::now();
+      std::optional<io::FigureRenderer> figures;
+      if (!no_figures) figures.emplace();
+      const RunSummary r =
+          run_one(s, scenario_file, folder.path(), out_dir, figures ? &*figures : nullptr);
+      if (figures) wait_for_figures(*figures, "1 run", start);
       folder.publish();
       return exit_status({r});
     }
@@ -425,21 +447,29 @@ int run_command_line(int argc, char** argv) {
         out_dir = fs::path("out") /
                   ("compare-" + io::safe_folder_name(scenario_file.stem().string(), "scenario"));
       io::OutputFolder folder(out_dir);
-      const auto runs =
-          compare(scenario_file, sets, controllers, folder.path(), out_dir, !no_figures);
+      const auto start = std::chrono::steady_clock::now();
+      std::optional<io::FigureRenderer> figures;
+      if (!no_figures) figures.emplace();
+      const auto runs = compare(scenario_file, sets, controllers, folder.path(), out_dir,
+                                figures ? &*figures : nullptr);
+      if (figures) wait_for_figures(*figures, "the runs and the overlays", start);
       folder.publish();
       return exit_status(runs);
     }
     if (paper->parsed()) {
       if (out_dir.empty()) out_dir = fs::path("out") / "paper";
       io::OutputFolder folder(out_dir);
+      const auto start = std::chrono::steady_clock::now();
+      std::optional<io::FigureRenderer> figures;
+      if (!no_figures) figures.emplace();
       std::vector<RunSummary> runs;
       for (const char* name :
            {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
         const fs::path file = scenario_dir / (std::string(name) + ".toml");
         runs.push_back(run_one(io::read_scenario_file(file), file, folder.path() / name,
-                               out_dir / name, !no_figures));
+                               out_dir / name, figures ? &*figures : nullptr));
       }
+      if (figures) wait_for_figures(*figures, "4 runs", start);
       const std::string md = summary_markdown(runs);
       io::write_file_atomically(folder.path() / "summary.md", md);
       folder.publish();

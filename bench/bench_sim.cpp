@@ -46,8 +46,8 @@ BENCHMARK_CAPTURE(BM_SimulationStep, paper_disturbed, "paper-disturbed.toml");
 BENCHMARK_CAPTURE(BM_SimulationStep, paper_nominal, "paper-nominal.toml");
 BENCHMARK_CAPTURE(BM_SimulationStep, robust_disturbed, "robust-disturbed.toml");
 
-// A whole run: assemble (trajectory allocated) and fly. Counter x_realtime: simulated seconds
-// per wall second.
+// A whole run: assemble and fly (its rows go to no sink: the simulation alone). Counter x_realtime:
+// simulated seconds per wall second.
 void BM_WholeRun(benchmark::State& bench) {
   const double duration = static_cast<double>(bench.range(0));
   const afsmc::Scenario s = afsmc::io::load_scenario(
@@ -55,7 +55,7 @@ void BM_WholeRun(benchmark::State& bench) {
   for (auto _ : bench) {
     auto sim = afsmc::make_run(s);
     sim->run();
-    benchmark::DoNotOptimize(sim->trajectory().rows());
+    benchmark::DoNotOptimize(sim->rows());
   }
   bench.counters["x_realtime"] =
       benchmark::Counter(duration, benchmark::Counter::kIsIterationInvariantRate);
@@ -80,8 +80,8 @@ void BM_Campaign(benchmark::State& bench) {
   const afsmc::io::Campaign campaign(o);
   const int threads = static_cast<int>(bench.range(1));
   for (auto _ : bench) {
-    auto records = afsmc::io::run_campaign(campaign, {0, campaign.runs()}, {threads});
-    benchmark::DoNotOptimize(records.data());
+    auto results = afsmc::io::run_campaign(campaign, {0, campaign.runs()}, {threads});
+    benchmark::DoNotOptimize(results.range());
   }
   bench.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(o.runs),
                                                     benchmark::Counter::kIsIterationInvariantRate);
@@ -111,6 +111,7 @@ namespace {
 const afsmc::Trajectory& flown_trajectory() {
   static const auto run = [] {
     auto r = afsmc::io::prepare_run(scenario_path("paper-disturbed.toml"));
+    (void)r->record();
     r->run();
     return r;
   }();

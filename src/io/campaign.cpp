@@ -6,10 +6,12 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
+#include "afsmc_io/metric_fields.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
@@ -38,7 +40,7 @@ std::string try_scenario(const std::string& text, const std::string& source,
 Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
   if (options_.runs <= 0)
     throw CampaignError(fmt::format("--runs: must be ≥ 1, got {}", options_.runs));
-  // Every run's record is kept until the end (≈ 13 kB with its envelope samples): a bound that
+  // Every run's results are kept until the end (≈ 130 bytes, CampaignResults): a bound that
   // fits in memory, checked before anything is allocated.
   if (options_.runs > kMaxCampaignRuns)
     throw CampaignError(fmt::format("--runs: at most {} runs per campaign, got {}",
@@ -135,6 +137,11 @@ RunRecord Campaign::run(std::int64_t index) const {
     return r;
   }
   sim::Run& s = *simulation;
+  GridSampler envelope(grid_, {s.channel(0).output, s.channel(1).output});
+  s.attach(envelope);
+  std::optional<RunWriter> writer;
+  if (!options_.keep_runs_dir.empty())
+    writer.emplace(options_.keep_runs_dir / run_folder(index), s, false);
   s.run();
   const sim::RunStatus& status = s.status();
   r.outcome =
@@ -145,25 +152,22 @@ RunRecord Campaign::run(std::int64_t index) const {
   const Acceptance a = evaluate_acceptance(s);
   r.acceptance_passed = r.outcome == RunOutcome::finished && a.passed();
   std::size_t m = 0;
+  const auto& names = campaign_metrics();
   for (std::size_t c = 0; c < kCampaignChannels; ++c) {
-    const ChannelMetricsResult metrics = s.metrics(c);
-    r.metrics[m++] = metrics.iae;
-    r.metrics[m++] = metrics.settling_time;
-    r.metrics[m++] = metrics.steady_state_error;
-    r.metrics[m++] = metrics.total_variation_rate;
-    r.metrics[m++] = metrics.high_frequency_power;
-    r.metrics[m++] = metrics.saturation_fraction;
+    const std::string prefix = s.channel(c).name + "_";
+    for (const MetricField& f : metric_fields(s.channel(c), s.metrics(c)))
+      if (m < names.size() && names[m].name == prefix + f.name) r.metrics[m++] = f.value;
   }
+  if (m != 2 * kCampaignMetricsPerChannel)
+    throw std::logic_error("campaign metrics do not match the channels' reported metrics");
   for (std::size_t c = 0; c < kCampaignChannels; ++c)
     r.metrics[m++] = a.channels[c].final_error;
 
   if (r.outcome == RunOutcome::finished) {
-    const Trajectory& tr = s.trajectory();
-    r.envelope_z = sample_on_grid(tr.column("t"), tr.column(s.channel(0).output), grid_);
-    r.envelope_psi = sample_on_grid(tr.column("t"), tr.column(s.channel(1).output), grid_);
+    r.envelope_z = envelope.samples(0);
+    r.envelope_psi = envelope.samples(1);
   }
-  if (!options_.keep_runs_dir.empty())
-    write_run_outputs(options_.keep_runs_dir / run_folder(index), s, scenario.scenario);
+  if (writer) writer->finish(s, scenario.scenario);
   return r;
 }
 

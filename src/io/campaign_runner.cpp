@@ -7,7 +7,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <limits>
 
 namespace afsmc::io {
 
@@ -19,14 +18,10 @@ RunRange block_of(std::int64_t runs, int rank, int size) noexcept {
   return {bound(rank), bound(rank + 1)};
 }
 
-std::vector<RunRecord> run_campaign(const Campaign& campaign, RunRange range,
-                                    const RunControl& control) {
+CampaignResults run_campaign(const Campaign& campaign, RunRange range, const RunControl& control) {
   const std::int64_t n = std::max<std::int64_t>(0, range.size());
-  std::vector<RunRecord> records(static_cast<std::size_t>(n));
-  for (std::int64_t k = 0; k < n; ++k) {
-    records[static_cast<std::size_t>(k)].index = range.begin + k;
-    records[static_cast<std::size_t>(k)].metrics.fill(std::numeric_limits<double>::quiet_NaN());
-  }
+  CampaignResults results({range.begin, range.begin + n}, campaign.vary().size(),
+                          campaign.grid().t.size());
   const int threads = std::max(1, control.threads);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                             static_cast<std::size_t>(threads));
@@ -37,14 +32,14 @@ std::vector<RunRecord> run_campaign(const Campaign& campaign, RunRange range,
         [&](const tbb::blocked_range<std::int64_t>& block) {
           for (std::int64_t k = block.begin(); k != block.end(); ++k) {
             if (control.stop != nullptr && control.stop->load(std::memory_order_relaxed)) return;
-            records[static_cast<std::size_t>(k)] = campaign.run(range.begin + k);
+            results.put(campaign.run(range.begin + k));
             if (control.completed != nullptr)
               control.completed->fetch_add(1, std::memory_order_relaxed);
           }
         },
         tbb::simple_partitioner());
   });
-  return records;
+  return results;
 }
 
 }  // namespace afsmc::io

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "afsmc_io/sample_statistics.hpp"
 
@@ -43,6 +45,53 @@ std::vector<double> sample_on_grid(std::span<const double> t, std::span<const do
   return out;
 }
 
+GridSampler::GridSampler(const EnvelopeGrid& grid, std::vector<std::string> columns)
+    : grid_(&grid),
+      names_(std::move(columns)),
+      slack_(1e-9 * std::max(1.0, grid.t.empty() ? 0.0 : std::abs(grid.t.back()))),
+      prev_(names_.size(), 0.0),
+      values_(names_.size(),
+              std::vector<double>(grid.t.size(), std::numeric_limits<double>::quiet_NaN())) {}
+
+void GridSampler::header(std::span<const std::string> names) {
+  const auto index = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw std::invalid_argument("envelope: no column '" + name + "'");
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  t_index_ = index("t");
+  index_.clear();
+  for (const std::string& n : names_)
+    index_.push_back(index(n));
+}
+
+void GridSampler::row(std::span<const double> values) noexcept {
+  const double t = values[t_index_];
+  const std::vector<double>& g = grid_->t;
+  // Instants before this row (beyond the slack) lie between the previous row and this one.
+  for (; next_ < g.size() && g[next_] + slack_ < t; ++next_) {
+    if (!any_) continue;  // before the first row: no value
+    const double tj = g[next_];
+    const double w = std::abs(tj - t_prev_) <= slack_ ? 0.0 : (tj - t_prev_) / (t - t_prev_);
+    for (std::size_t k = 0; k < index_.size(); ++k)
+      values_[k][next_] = w == 0.0 ? prev_[k] : prev_[k] + w * (values[index_[k]] - prev_[k]);
+  }
+  any_ = true;
+  t_prev_ = t;
+  for (std::size_t k = 0; k < index_.size(); ++k)
+    prev_[k] = values[index_[k]];
+}
+
+std::vector<double> GridSampler::samples(std::size_t k) const {
+  std::vector<double> out = values_.at(k);
+  if (!any_) return out;
+  // Instants from the last row on: its value within the slack, none after.
+  const std::vector<double>& g = grid_->t;
+  for (std::size_t j = next_; j < g.size() && g[j] <= t_prev_ + slack_; ++j)
+    out[j] = prev_[k];
+  return out;
+}
+
 EnvelopeBands envelope_bands(std::span<const std::vector<double>* const> runs, std::size_t points) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   EnvelopeBands b;
@@ -64,6 +113,7 @@ EnvelopeBands envelope_bands(std::span<const std::vector<double>* const> runs, s
     b.p50[j] = quantile_of_sorted(column, 0.50);
     b.p95[j] = quantile_of_sorted(column, 0.95);
   }
+  b.quantile_count = b.count;
   return b;
 }
 

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include "afsmc/sim/background_sink.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
+#include "afsmc_io/csv_writer.hpp"
+#include "afsmc_io/metric_fields.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
 
@@ -59,18 +62,10 @@ void channel_json(std::string& out, const sim::Run& run, std::size_t c) {
   out += "{\n";
   JsonMembers j(out, 4);
   run.report(c, j);
-  j.text("unit", run.channel(c).unit);
-  j.number("iae", m.iae);
-  j.number("itae", m.itae);
-  j.number("overshoot", m.overshoot);
-  j.number("rise_time_s", m.rise_time);
-  j.number("settling_time_s", m.settling_time);
-  j.number("steady_state_error", m.steady_state_error);
-  j.number("steady_state_abs_error", m.steady_state_abs_error);
-  j.number("control_effort_rad2s", m.control_effort);
-  j.number("total_variation_rad_per_s", m.total_variation_rate);
-  j.number("saturation_fraction", m.saturation_fraction);
-  j.number("high_frequency_power_rad2", m.high_frequency_power);
+  j.text("unit", output_unit(run.channel(c)));
+  j.text("actuator_unit", actuator_unit(run.channel(c)));
+  for (const MetricField& f : metric_fields(run.channel(c), m))
+    j.number(f.name, f.value);
   out += "\n  }";
 }
 
@@ -81,17 +76,12 @@ std::string trajectory_csv(const Trajectory& trajectory) {
   for (std::size_t c = 0; c < trajectory.columns(); ++c)
     out += (c ? "," : "") + trajectory.names()[c];
   out += '\n';
-  // Each row into one buffer (no allocation per number), then appended.
-  std::vector<char> row(trajectory.columns() * (kMaxNumberChars + 1) + 1);
-  out.reserve(out.size() + trajectory.rows() * trajectory.columns() * 20);
+  std::vector<double> values(trajectory.columns());
+  std::vector<char> line(csv_line_max(trajectory.columns()));
   for (std::size_t r = 0; r < trajectory.rows(); ++r) {
-    char* p = row.data();
-    for (std::size_t c = 0; c < trajectory.columns(); ++c) {
-      if (c) *p++ = ',';
-      p = write_number(p, trajectory.at(r, c));
-    }
-    *p++ = '\n';
-    out.append(row.data(), p);
+    for (std::size_t c = 0; c < trajectory.columns(); ++c)
+      values[c] = trajectory.at(r, c);
+    out.append(line.data(), write_csv_line(line.data(), values));
   }
   return out;
 }
@@ -135,11 +125,26 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
   return out;
 }
 
-void write_run_outputs(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s) {
-  std::filesystem::create_directories(dir);
-  write_file_atomically(dir / "scenario.resolved.toml", to_toml(s));
-  write_file_atomically(dir / "trajectory.csv", trajectory_csv(run.trajectory()));
-  write_file_atomically(dir / "metrics.json", metrics_json(run, s));
+RunWriter::RunWriter(const std::filesystem::path& dir, sim::Run& run, bool background) : dir_(dir) {
+  std::filesystem::create_directories(dir_);
+  trajectory_ = std::make_unique<CsvWriter>(dir_ / "trajectory.csv");
+  if (background) {
+    background_ = std::make_unique<sim::BackgroundSink>(*trajectory_);
+    run.attach(*background_);
+  } else {
+    run.attach(*trajectory_);
+  }
+}
+
+RunWriter::RunWriter(RunWriter&&) noexcept = default;
+RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
+RunWriter::~RunWriter() = default;
+
+void RunWriter::finish(const sim::Run& run, const Scenario& s) {
+  if (background_) background_->finish();
+  trajectory_->finish();
+  write_file_atomically(dir_ / "scenario.resolved.toml", to_toml(s));
+  write_file_atomically(dir_ / "metrics.json", metrics_json(run, s));
 }
 
 }  // namespace afsmc::io

@@ -19,7 +19,7 @@ done
 grep -q "12 of 12 runs" "$work/t1.stdout"
 csv="$work/t1/runs.csv"
 test "$(wc -l < "$csv")" -eq 13   # header + 12 runs
-head -1 "$csv" | grep -q '^index,seed,vehicle.fin_coefficient_factor,vehicle.coefficients.Zuuds,vehicle.z0_m,current.max_mps,depth.k1,status,failure_reason,acceptance_passed,depth_iae,'
+head -1 "$csv" | grep -q '^index,seed,vehicle_fin_coefficient_factor,vehicle_coefficients_Zuuds,vehicle_z0_m,current_max_mps,depth_k1,status,failure_reason,acceptance_passed,depth_iae_m_s,'
 # 12 distinct seeds and draws; every draw inside its distribution; every run finished.
 test "$(tail -n +2 "$csv" | cut -d, -f2 | sort -u | wc -l)" -eq 12
 test "$(tail -n +2 "$csv" | cut -d, -f3 | sort -u | wc -l)" -eq 12
@@ -34,8 +34,8 @@ grep -q '"seed": 2,' "$work/s2/summary.json"
 for f in summary.json summary.md envelope.csv; do test -s "$work/t1/$f"; done
 grep -q '"runs": 12,' "$work/t1/summary.json"
 grep -q '"interrupted": false' "$work/t1/summary.json"
-grep -q '^| depth_iae | m·s | 12 |' "$work/t1/summary.md"
-test "$(head -1 "$work/t1/envelope.csv")" = "t,z_min,z_p5,z_p50,z_p95,z_max,psi_min,psi_p5,psi_p50,psi_p95,psi_max,runs"
+grep -q '^| depth_iae_m_s | m·s | 12 |' "$work/t1/summary.md"
+test "$(head -1 "$work/t1/envelope.csv")" = "t,z_min,z_p5,z_p50,z_p95,z_max,psi_min,psi_p5,psi_p50,psi_p95,psi_max,runs,quantile_runs"
 if command -v gnuplot > /dev/null; then
   for f in histograms_depth histograms_heading envelope_depth envelope_heading; do
     test -s "$work/t1/figures/$f.png"; test -s "$work/t1/figures/$f.svg"

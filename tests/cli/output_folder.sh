@@ -64,7 +64,7 @@ expect2 "not a regular file" check /dev/null
 expect2 "is empty" run empty.toml --out x2
 head -c 1100000 /dev/zero | tr '\0' '#' > big.toml
 expect2 "at most 1048576" check big.toml
-expect2 "at most 100000 runs" campaign "$scenario" --runs 1000000000 --out x3
+expect2 "at most 10000000 runs" campaign "$scenario" --runs 1000000000 --out x3
 test ! -e x1 && test ! -e x2 && test ! -e x3 || fail "a rejected input wrote outputs"
 
 # An unwritable folder stops a campaign before its first run.

@@ -30,6 +30,7 @@ FlownRun fly(const std::string& name, const std::vector<std::string>& sets) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (name + ".toml");
   FlownRun run{afsmc::io::load_scenario(file, sets), {}, {}, {}, {}, {}, {}};
   const auto sim = afsmc::io::prepare_run(file, sets);
+  (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   run.acceptance = afsmc::io::evaluate_acceptance(*sim);

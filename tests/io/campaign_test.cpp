@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -111,31 +112,32 @@ TEST(Campaign, RunsCsvIsIdenticalForAnyThreadCountAndAnySplit) {
   const auto one = afsmc::io::run_campaign(c, {0, 6}, {1});
   const auto three = afsmc::io::run_campaign(c, {0, 6}, {3});
   auto split = afsmc::io::run_campaign(c, {3, 6}, {2});
-  const auto first = afsmc::io::run_campaign(c, {0, 3}, {1});
-  split.insert(split.begin(), first.begin(), first.end());
+  auto first = afsmc::io::run_campaign(c, {0, 3}, {1});
+  split.merge(std::move(first));  // a later block first, as a gather may deliver them
   const std::string csv = afsmc::io::runs_csv(c, one);
   EXPECT_EQ(afsmc::io::runs_csv(c, three), csv);
   EXPECT_EQ(afsmc::io::runs_csv(c, split), csv);
-  // Records in any order give the same file.
-  std::vector<RunRecord> reversed(three.rbegin(), three.rend());
-  EXPECT_EQ(afsmc::io::runs_csv(c, reversed), csv);
+  EXPECT_EQ(afsmc::io::envelope_csv(c, split), afsmc::io::envelope_csv(c, one));
   // The runs do differ: a current realization and drawn values of their own.
-  EXPECT_NE(one[0].seed, one[1].seed);
-  EXPECT_NE(one[0].metrics[0], one[1].metrics[0]);
-  EXPECT_NE(one[0].drawn[0], one[1].drawn[0]);
+  EXPECT_NE(one.at(0).seed, one.at(1).seed);
+  EXPECT_NE(one.at(0).metrics[0], one.at(1).metrics[0]);
+  EXPECT_NE(one.at(0).drawn[0], one.at(1).drawn[0]);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  // Column names without dots (MATLAB's readtable would mangle them).
   EXPECT_EQ(
       csv.substr(0, csv.find('\n'))
-          .find("index,seed,vehicle.fin_coefficient_factor,vehicle.z0_m,status,failure_reason,"
-                "acceptance_passed,depth_iae,"),
+          .find("index,seed,vehicle_fin_coefficient_factor,vehicle_z0_m,status,failure_reason,"
+                "acceptance_passed,depth_iae"),
       0U);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).find('.'), std::string::npos);
 }
 
 TEST(Campaign, AnOutOfRangeDrawIsARecordedBadInputAndTheOthersFly) {
   const Campaign c(short_campaign(16, {"depth.k1=uniform(-0.1,0.3)"}));
-  const auto records = afsmc::io::run_campaign(c, {0, 16}, {2});
+  const auto results = afsmc::io::run_campaign(c, {0, 16}, {2});
   int bad = 0, finished = 0;
-  for (const RunRecord& r : records) {
+  for (std::int64_t i = 0; i < 16; ++i) {
+    const RunRecord r = results.at(i);
     ASSERT_NE(r.outcome, RunOutcome::not_run);
     if (r.outcome == RunOutcome::bad_input) {
       ++bad;
@@ -148,12 +150,12 @@ TEST(Campaign, AnOutOfRangeDrawIsARecordedBadInputAndTheOthersFly) {
       ++finished;
       EXPECT_GT(r.drawn[0], 0.0);
       EXPECT_EQ(r.outcome, RunOutcome::finished);
-      EXPECT_FALSE(r.envelope_z.empty());
     }
   }
   EXPECT_GT(bad, 0);  // P(k1 < 0) = 1/4 per run
   EXPECT_GT(finished, 0);
-  const auto summary = afsmc::io::summarize_campaign(records, 1);
+  EXPECT_EQ(results.envelope().runs(), finished);  // the finished runs make the envelope
+  const auto summary = afsmc::io::summarize_campaign(results);
   EXPECT_EQ(summary.bad_input, bad);
   EXPECT_EQ(summary.finished, finished);
   EXPECT_EQ(summary.metrics[0].count, finished);
@@ -164,20 +166,21 @@ TEST(Campaign, DivergingRunsAreRecordedWithTheirTimeAndTheCampaignGoesOn) {
   o.sets = {"simulation.duration_s=20", "depth.controller=fixed", "depth.fixed.deflection_deg=13",
             "vehicle.coefficients.Mqq=0"};
   const Campaign c(o);
-  const auto records = afsmc::io::run_campaign(c, {0, 8}, {2});
+  const auto results = afsmc::io::run_campaign(c, {0, 8}, {2});
   int diverged = 0;
-  for (const RunRecord& r : records) {
+  for (std::int64_t i = 0; i < 8; ++i) {
+    const RunRecord r = results.at(i);
     ASSERT_TRUE(r.outcome == RunOutcome::finished || r.outcome == RunOutcome::diverged);
     if (r.outcome == RunOutcome::diverged) {
       ++diverged;
       EXPECT_EQ(r.reason.find("diverged at t = "), 0U) << r.reason;
       EXPECT_FALSE(r.acceptance_passed);
-      EXPECT_TRUE(r.envelope_z.empty());
     }
   }
   EXPECT_GT(diverged, 0);
+  EXPECT_EQ(results.envelope().runs(), 8 - diverged);  // a diverged run has no envelope
   const std::string json =
-      afsmc::io::summary_json(c, records, afsmc::io::summarize_campaign(records, 1), {});
+      afsmc::io::summary_json(c, results, afsmc::io::summarize_campaign(results), {});
   EXPECT_NE(json.find(fmt::format("\"diverged\": {}", diverged)), std::string::npos);
 }
 
@@ -185,12 +188,12 @@ TEST(Campaign, AStopRequestedBeforehandStartsNoRun) {
   const Campaign c(short_campaign(5));
   const std::atomic<bool> stop{true};
   std::atomic<std::int64_t> completed{0};
-  const auto records = afsmc::io::run_campaign(c, {0, 5}, {2, &stop, &completed});
-  ASSERT_EQ(records.size(), 5U);
-  for (const RunRecord& r : records)
-    EXPECT_EQ(r.outcome, RunOutcome::not_run);
+  const auto results = afsmc::io::run_campaign(c, {0, 5}, {2, &stop, &completed});
+  ASSERT_EQ(results.range().size(), 5);
+  for (std::int64_t i = 0; i < 5; ++i)
+    EXPECT_EQ(results.outcome(i), RunOutcome::not_run);
   EXPECT_EQ(completed.load(), 0);
-  const std::string csv = afsmc::io::runs_csv(c, records);
+  const std::string csv = afsmc::io::runs_csv(c, results);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1);  // the header only
 }
 
@@ -211,34 +214,108 @@ TEST(CampaignRunner, BlocksPartitionTheRunsContiguously) {
   }
 }
 
-TEST(CampaignRecords, RoundTripBitForBit) {
+TEST(CampaignResults, RoundTripBitForBit) {
   const Campaign c(short_campaign(3, {"vehicle.z0_m=uniform(0,3)"}));
-  auto records = afsmc::io::run_campaign(c, {0, 3}, {1});
-  records[1].outcome = RunOutcome::bad_input;
-  records[1].reason = "a \"quoted\", comma'd\nreason";
+  auto results = afsmc::io::run_campaign(c, {0, 3}, {1});
+  RunRecord odd = results.at(1);
+  odd.outcome = RunOutcome::bad_input;
+  odd.reason = "a \"quoted\", comma'd\nreason";
+  results.put(odd);
   std::string bytes;
-  afsmc::io::encode_records(records, bytes);
-  const auto back = afsmc::io::decode_records(bytes);
-  ASSERT_EQ(back.size(), records.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    EXPECT_EQ(back[i].index, records[i].index);
-    EXPECT_EQ(back[i].seed, records[i].seed);
-    EXPECT_EQ(back[i].outcome, records[i].outcome);
-    EXPECT_EQ(back[i].reason, records[i].reason);
-    EXPECT_EQ(back[i].acceptance_passed, records[i].acceptance_passed);
-    EXPECT_EQ(std::memcmp(back[i].metrics.data(), records[i].metrics.data(),
-                          sizeof(double) * back[i].metrics.size()),
+  results.encode(bytes);
+  const auto back = afsmc::io::CampaignResults::decode(bytes);
+  ASSERT_EQ(back.range().size(), 3);
+  for (std::int64_t i = 0; i < 3; ++i) {
+    const RunRecord a = back.at(i), b = results.at(i);
+    EXPECT_EQ(a.index, b.index);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.outcome, b.outcome);
+    EXPECT_EQ(a.reason, b.reason);
+    EXPECT_EQ(a.acceptance_passed, b.acceptance_passed);
+    EXPECT_EQ(std::memcmp(a.metrics.data(), b.metrics.data(), sizeof(double) * a.metrics.size()),
               0);
-    EXPECT_EQ(back[i].drawn, records[i].drawn);
-    EXPECT_EQ(back[i].envelope_z, records[i].envelope_z);
-    EXPECT_EQ(back[i].envelope_psi, records[i].envelope_psi);
+    EXPECT_EQ(a.drawn, b.drawn);
   }
-  EXPECT_EQ(afsmc::io::runs_csv(c, back), afsmc::io::runs_csv(c, records));
+  EXPECT_EQ(afsmc::io::runs_csv(c, back), afsmc::io::runs_csv(c, results));
+  EXPECT_EQ(afsmc::io::envelope_csv(c, back), afsmc::io::envelope_csv(c, results));
   // The reason is one quoted CSV field.
   EXPECT_NE(afsmc::io::runs_csv(c, back).find("\"a \"\"quoted\"\", comma'd\nreason\""),
             std::string::npos);
-  EXPECT_THROW((void)afsmc::io::decode_records(std::string_view(bytes).substr(0, bytes.size() - 3)),
-               std::runtime_error);
+  EXPECT_THROW(
+      (void)afsmc::io::CampaignResults::decode(std::string_view(bytes).substr(0, bytes.size() - 3)),
+      std::runtime_error);
+}
+
+TEST(EnvelopeAccumulator, ExactMinMaxOverAllRunsQuantilesOverTheFirstIndicesAnyOrder) {
+  constexpr std::int64_t n = afsmc::io::EnvelopeAccumulator::kQuantileRuns + 500;
+  const auto run = [](std::int64_t i) {
+    const double v = static_cast<double>((i * 7919) % 3001);  // a permutation-like spread
+    return std::vector<std::vector<double>>{{v, -v}, {2 * v, std::nan("")}};
+  };
+  afsmc::io::EnvelopeAccumulator forward(2, 2), backward(2, 2), left(2, 2), right(2, 2);
+  for (std::int64_t i = 0; i < n; ++i)
+    forward.add(i, run(i));
+  for (std::int64_t i = n; i-- > 0;)
+    (i < n / 2 ? left : right).add(i, run(i));
+  for (std::int64_t i = n; i-- > 0;)
+    backward.add(i, run(i));
+  right.merge(left);
+  // Bit for bit (NaN where no run has a value).
+  const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  };
+  for (const auto* e : {&backward, &right}) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      const auto a = forward.bands(c), b = e->bands(c);
+      EXPECT_TRUE(same(a.min, b.min));
+      EXPECT_TRUE(same(a.max, b.max));
+      EXPECT_TRUE(same(a.p5, b.p5));
+      EXPECT_TRUE(same(a.p50, b.p50));
+      EXPECT_TRUE(same(a.p95, b.p95));
+      EXPECT_EQ(a.count, b.count);
+    }
+  }
+  const auto b0 = forward.bands(0);
+  double lo = 1e300, hi = -1e300;
+  for (std::int64_t i = 0; i < n; ++i) {
+    lo = std::min(lo, run(i)[0][0]);
+    hi = std::max(hi, run(i)[0][0]);
+  }
+  EXPECT_EQ(b0.min[0], lo);
+  EXPECT_EQ(b0.max[0], hi);
+  EXPECT_EQ(b0.count[0], n);
+  EXPECT_EQ(b0.quantile_count[0], afsmc::io::EnvelopeAccumulator::kQuantileRuns);
+  EXPECT_EQ(forward.bands(1).count[1], 0);  // only NaN there
+  EXPECT_TRUE(std::isnan(forward.bands(1).p50[1]));
+  EXPECT_EQ(forward.quantile_runs(), afsmc::io::EnvelopeAccumulator::kQuantileRuns);
+}
+
+TEST(Envelope, TheStreamingSamplerAgreesWithTheBatchOne) {
+  // Logged every 0.05 s over 10 s, sampled on a grid of stride 3 (and one instant past the end).
+  std::vector<double> t, y;
+  for (int k = 0; k <= 200; ++k) {
+    t.push_back(0.05 * k);
+    y.push_back(std::sin(0.3 * k) + 0.01 * k);
+  }
+  afsmc::io::EnvelopeGrid g = afsmc::io::EnvelopeGrid::of_run(10.0, 0.05, 70);
+  g.t.push_back(10.5);
+  afsmc::io::GridSampler sampler(g, {"y"});
+  const std::vector<std::string> names{"t", "x", "y"};
+  sampler.header(names);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const std::array<double, 3> row{t[k], 0.0, y[k]};
+    sampler.row(row);
+  }
+  const auto batch = afsmc::io::sample_on_grid(t, y, g), streamed = sampler.samples(0);
+  ASSERT_EQ(batch.size(), streamed.size());
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    if (std::isnan(batch[j])) {
+      EXPECT_TRUE(std::isnan(streamed[j])) << j;
+    } else {
+      EXPECT_EQ(batch[j], streamed[j]) << j;
+    }
+  }
+  EXPECT_TRUE(std::isnan(streamed.back()));
 }
 
 TEST(SampleStatistics, QuantilesInterpolateBetweenOrderStatistics) {

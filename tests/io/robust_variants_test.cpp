@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 std::unique_ptr<afsmc::sim::Run> fly(const std::string& scenario, std::vector<std::string> sets) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (scenario + ".toml");
   auto sim = afsmc::io::prepare_run(file, sets);
+  (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   return sim;

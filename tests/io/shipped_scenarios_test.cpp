@@ -45,6 +45,7 @@ class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (GetParam() + ".toml");
   const auto sim = afsmc::io::prepare_run(file);
+  (void)sim->record();
   sim->run();
   ASSERT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   const auto got = summary(*sim);
@@ -116,6 +117,7 @@ class RobustPresetSweep : public ::testing::TestWithParam<std::string> {};
 TEST_P(RobustPresetSweep, AcceptanceHolds) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios/robust-disturbed.toml";
   const auto sim = afsmc::io::prepare_run(file, {GetParam()});
+  (void)sim->record();
   sim->run();
   ASSERT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   const auto a = afsmc::io::evaluate_acceptance(*sim);

@@ -85,6 +85,7 @@ TEST(SampledLoop, ZeroOrderHoldMatchesTheExactDiscreteSolution) {
   afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> loop(
       FirstOrderPlant(a, b, 0.0), Proportional{K}, {afsmc::ConstantReference{r}},
       timing(5.0, Ts / 4, Ts, Ts));
+  (void)loop.record();
   loop.run();
   ASSERT_EQ(loop.status().code, RunStatus::Code::finished);
   EXPECT_EQ(loop.plant().actuations(), 4 * 50);  // n = 4 plant steps per period, 50 periods
@@ -108,6 +109,7 @@ TEST(SampledLoop, FollowsAReferenceSignalAndMeasuresAgainstIt) {
   afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> loop(
       FirstOrderPlant(1.0, 1.0, 0.0), Proportional{50.0},
       {afsmc::RampReference{0.0, 0.5, 1.0, 2.0}}, timing(10.0, 0.01, 0.01, 0.01));
+  (void)loop.record();
   loop.run();
   const auto& tr = loop.trajectory();
   for (std::size_t k = 0; k < tr.rows(); k += 37) {
@@ -131,6 +133,7 @@ TEST(SampledLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> loop(
       FirstOrderPlant(-2.0, 1.0, 1.0), Proportional{0.0}, {afsmc::ConstantReference{0.0}},
       timing(100.0, 0.01, 0.01, 0.01));
+  (void)loop.record();
   loop.run();
   EXPECT_EQ(loop.status().code, RunStatus::Code::diverged);
   EXPECT_EQ(loop.status().reason, "too large");
@@ -154,6 +157,7 @@ TEST(SampledLoop, ANonFiniteCommandEndsTheRunAtTheLastFiniteRow) {
   afsmc::sim::SampledLoop<FirstOrderPlant, NanAfterTwoSeconds> loop(
       FirstOrderPlant(1.0, 1.0, 1.0), NanAfterTwoSeconds{}, {afsmc::ConstantReference{0.0}},
       timing(10.0, 0.01, 0.01, 0.01));
+  (void)loop.record();
   loop.run();
   EXPECT_EQ(loop.status().code, RunStatus::Code::diverged);
   EXPECT_EQ(loop.status().reason, "the command is not finite");
@@ -198,12 +202,15 @@ bool same_trajectory(const afsmc::Trajectory& a, const afsmc::Trajectory& b) {
 
 TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
   auto a = afsmc::make_run(short_disturbed()), b = afsmc::make_run(short_disturbed());
+  (void)a->record();
   a->run();
+  (void)b->record();
   b->run();
   EXPECT_TRUE(same_trajectory(a->trajectory(), b->trajectory()));
   Scenario other = short_disturbed();
   other.simulation.seed = 2;
   auto c = afsmc::make_run(other);
+  (void)c->record();
   c->run();
   EXPECT_FALSE(same_trajectory(a->trajectory(), c->trajectory()));  // the current differs
 }
@@ -212,6 +219,7 @@ TEST(RemusLoop, LogsEveryLogPeriodFromZeroToTheEnd) {
   Scenario s = short_disturbed();
   s.simulation.log_period_s = 0.5;
   auto sim = afsmc::make_run(s);
+  (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::finished);
   const auto t = sim->trajectory().column("t");
@@ -234,6 +242,7 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   s.remus().depth.laws.controller = "fixed";
   s.remus().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 3.0;
   auto sim = afsmc::make_run(s);
+  (void)sim->record();
   sim->run();
   const auto ds = sim->trajectory().column("delta_s");
   const auto cmd = sim->trajectory().column("delta_s_cmd");
@@ -256,7 +265,9 @@ TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {
   fine.simulation.step_s = 0.0025;
   auto a = afsmc::remus::make_loop(coarse.remus(), coarse.simulation);
   auto b = afsmc::remus::make_loop(fine.remus(), fine.simulation);
+  (void)a.record();
   a.run();
+  (void)b.record();
   b.run();
   EXPECT_NEAR(a.state()[afsmc::remus::StateIndex::z], b.state()[afsmc::remus::StateIndex::z], 1e-6);
 }
@@ -270,6 +281,7 @@ TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   r.depth.laws.get<afsmc::FixedLaw>().deflection_deg = 13.0;
   r.vehicle.coefficients = {{"Mqq", 0.0}, {"Muq", 20.0}};  // pitch damping made an amplifier
   auto sim = afsmc::make_run(s);
+  (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::diverged);
   EXPECT_FALSE(sim->status().reason.empty());
@@ -339,7 +351,9 @@ TEST(RemusLoop, DepthIntegralRemovesTheSteadyError) {
   Scenario integral = paper;
   integral.remus().depth.integral_gain = 0.02;
   auto a = afsmc::make_run(paper), b = afsmc::make_run(integral);
+  (void)a->record();
   a->run();
+  (void)b->record();
   b->run();
   // Eq. (80) with θ_d = 0 settles at z̃ = (1/k1 + u0/k2)·|θ_trim| (docs/design.md §5): ≈ 0.4 m.
   EXPECT_GT(a->metrics(0).steady_state_error, 0.3);

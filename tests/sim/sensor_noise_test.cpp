@@ -100,8 +100,11 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
     const RunPtr clean = afsmc::make_run(disturbed_with(depth, heading)),
                  a = afsmc::make_run(noisy(disturbed_with(depth, heading))),
                  b = afsmc::make_run(noisy(disturbed_with(depth, heading)));
+    (void)clean->record();
     clean->run();
+    (void)a->record();
     a->run();
+    (void)b->record();
     b->run();
     ASSERT_EQ(a->status().code, afsmc::sim::RunStatus::Code::finished);
     for (const char* name : {"z", "theta", "psi", "delta_s", "delta_r_cmd", "s_pitch"})
@@ -114,6 +117,7 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
     Scenario other = noisy(disturbed_with(depth, heading));
     other.simulation.seed = 2;
     const RunPtr c = afsmc::make_run(other);
+    (void)c->record();
     c->run();
     EXPECT_NE(column(*a, "delta_s_cmd"), column(*c, "delta_s_cmd"));
   }
@@ -124,6 +128,7 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
 TEST(RemusNoise, MetricsAndLogUseTheTrueState) {
   const Scenario s = noisy(disturbed_with("pid", "pid"));
   auto sim = afsmc::remus::make_loop(s.remus(), s.simulation);
+  (void)sim.record();
   sim.run();
   const auto z = sim.trajectory().column("z");
   const double Ts = s.simulation.control_period_s;

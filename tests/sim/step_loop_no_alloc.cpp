@@ -3,6 +3,7 @@
 // SampledLoop::step() (plant RK4, both controllers, fins, current, sensor noise, metrics,
 // logging) to the end of the run. Its own executable, with allocation_counter.cpp.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <memory>
@@ -10,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "afsmc_io/column_digest.hpp"
+#include "afsmc_io/csv_writer.hpp"
+#include "afsmc_io/envelope.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "allocation_counter.hpp"
 
@@ -41,6 +45,21 @@ TEST_P(StepLoop, AllocatesNothingFromTheFirstStepToTheEnd) {
   sets.emplace_back("simulation.duration_s=30");
   const auto file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / c.scenario;
   const auto sim = afsmc::io::prepare_run(file, sets);
+  // Every sink a command attaches streams without allocating: the trajectory.csv writer, the
+  // campaign's envelope sampler, the comparison's digest; and the in-memory record.
+  // One file per case and process: CTest runs the cases in parallel.
+  const std::filesystem::path csv =
+      std::filesystem::path(::testing::TempDir()) /
+      (std::string("no_alloc_") + c.name + "_" + std::to_string(::getpid()) + ".csv");
+  afsmc::io::CsvWriter writer(csv);
+  sim->attach(writer);
+  const auto grid = afsmc::io::EnvelopeGrid::of_run(30.0, 0.05);
+  afsmc::io::GridSampler envelope(grid, {"z", "psi"});
+  sim->attach(envelope);
+  const auto disturbance = sim->disturbance_columns();
+  afsmc::io::ColumnDigest digest({disturbance.begin(), disturbance.end()});
+  sim->attach(digest);
+  (void)sim->record();
   long steps = 0;
   const long before = allocation_count();
   while (sim->step())
@@ -50,6 +69,10 @@ TEST_P(StepLoop, AllocatesNothingFromTheFirstStepToTheEnd) {
   EXPECT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << describe(c);
   EXPECT_EQ(steps, sim->control_steps()) << describe(c);
   EXPECT_GT(sim->trajectory().rows(), 500U);  // it did log
+  EXPECT_EQ(digest.rows(), sim->rows());
+  writer.finish();
+  EXPECT_GT(std::filesystem::file_size(csv), 100000U);
+  std::filesystem::remove(csv);
 }
 
 std::vector<double> g_escape;  // a global: the compiler cannot elide its allocations

@@ -12,24 +12,20 @@
 
 #include "afsmc/laws/law.hpp"
 #include "afsmc/reference/reference_signal.hpp"
+#include "afsmc/sim/acceptance_monitor.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/row_sink.hpp"
 #include "afsmc/sim/run_status.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
 #include "afsmc/sim/trajectory.hpp"
 
 namespace afsmc::sim {
 
-//! What a run must do to pass, per channel: the error r − y (ssa for angles) held within the
-//! channel's tolerance, in every stretch where its reference is steady, from settle_s after the
-//! stretch begins (+inf: by the stretch's end) until it ends.
-struct AcceptanceSpec {
-  std::vector<double> tolerance;  //!< per channel, in its unit; angles in degrees
-  double settle_s = std::numeric_limits<double>::infinity();
-};
-
 //! A run of any plant, behind one interface: what the writers, comparisons and campaigns need.
 //! The step loop inside is the plant's own SampledLoop (run() calls it directly; the interface
-//! costs one virtual call per run, or per step through step()).
+//! costs one virtual call per run, or per step through step()). Its logged rows stream to the
+//! sinks attached before it starts; it judges its acceptance on the fly (an AcceptanceMonitor
+//! sink of its own), so a run holds no log unless record() asks it to.
 class Run {
  public:
   Run() = default;
@@ -45,7 +41,19 @@ class Run {
     run([](double) {});
   }
 
+  //! Sends every logged row to `sink` (sim::RowSink; it must outlive the run). Before the first
+  //! step only: std::logic_error after.
+  virtual void attach(RowSink& sink) = 0;
+  //! Keeps the whole log in memory (preallocated for max_rows()) and returns it; before the
+  //! first step only. For in-process analysis: tests, benchmarks, scripting.
+  virtual const Trajectory& record() = 0;
+  //! The rows kept by record(); empty without it.
   [[nodiscard]] virtual const Trajectory& trajectory() const noexcept = 0;
+  //! The columns of a logged row, in order.
+  [[nodiscard]] virtual std::span<const std::string> columns() const noexcept = 0;
+  //! The most rows the run logs; rows() of them logged so far.
+  [[nodiscard]] virtual std::size_t max_rows() const noexcept = 0;
+  [[nodiscard]] virtual std::int64_t rows() const noexcept = 0;
   [[nodiscard]] virtual const RunStatus& status() const noexcept = 0;
   [[nodiscard]] virtual std::int64_t control_steps() const noexcept = 0;
   [[nodiscard]] virtual std::size_t channel_count() const noexcept = 0;
@@ -59,7 +67,8 @@ class Run {
   [[nodiscard]] virtual std::span<const std::string> plant_columns() const noexcept = 0;
   //! Those of them no controller can change (disturbances).
   [[nodiscard]] virtual std::span<const std::string> disturbance_columns() const noexcept = 0;
-  [[nodiscard]] virtual const AcceptanceSpec& acceptance() const noexcept = 0;
+  //! The acceptance verdict on the rows logged so far (the run's, once it has ended).
+  [[nodiscard]] virtual Acceptance acceptance() const = 0;
 };
 
 //! A SampledLoop as a Run.
@@ -67,16 +76,29 @@ template <Plant P, Autopilot<P> A>
 class LoopRun final : public Run {
  public:
   LoopRun(SampledLoop<P, A> loop, AcceptanceSpec acceptance)
-      : loop_(std::move(loop)), acceptance_(std::move(acceptance)) {
+      : loop_(std::move(loop)), acceptance_(make_monitor(loop_, std::move(acceptance))) {
     loop_.plant().columns(plant_columns_);
     loop_.plant().disturbance_columns(disturbance_columns_);
+    loop_.attach(acceptance_);
   }
+  LoopRun(const LoopRun&) = delete;  // its loop sends rows to its own monitor
+  LoopRun& operator=(const LoopRun&) = delete;
+  LoopRun(LoopRun&&) = delete;
+  LoopRun& operator=(LoopRun&&) = delete;
+  ~LoopRun() override = default;
 
   bool step() noexcept override { return loop_.step(); }
   void run(const std::function<void(double)>& progress) override { loop_.run(progress); }
+  void attach(RowSink& sink) override { loop_.attach(sink); }
+  const Trajectory& record() override { return loop_.record(); }
   [[nodiscard]] const Trajectory& trajectory() const noexcept override {
     return loop_.trajectory();
   }
+  [[nodiscard]] std::span<const std::string> columns() const noexcept override {
+    return loop_.columns();
+  }
+  [[nodiscard]] std::size_t max_rows() const noexcept override { return loop_.max_rows(); }
+  [[nodiscard]] std::int64_t rows() const noexcept override { return loop_.rows(); }
   [[nodiscard]] const RunStatus& status() const noexcept override { return loop_.status(); }
   [[nodiscard]] std::int64_t control_steps() const noexcept override {
     return loop_.timing().steps;
@@ -99,13 +121,25 @@ class LoopRun final : public Run {
   [[nodiscard]] std::span<const std::string> disturbance_columns() const noexcept override {
     return disturbance_columns_;
   }
-  [[nodiscard]] const AcceptanceSpec& acceptance() const noexcept override { return acceptance_; }
+  [[nodiscard]] Acceptance acceptance() const override { return acceptance_.result(); }
 
   [[nodiscard]] const SampledLoop<P, A>& loop() const noexcept { return loop_; }
 
  private:
+  static AcceptanceMonitor make_monitor(const SampledLoop<P, A>& loop, AcceptanceSpec spec) {
+    std::vector<ChannelSpec> channels;
+    std::vector<std::vector<TimeInterval>> stretches;
+    for (std::size_t c = 0; c < P::channel_count; ++c) {
+      channels.push_back(loop.plant().channel(c));
+      stretches.push_back(steady_stretches(afsmc::transitions(loop.references()[c])));
+    }
+    std::vector<std::string> plant_columns;
+    loop.plant().columns(plant_columns);
+    return {std::move(channels), std::move(stretches), std::move(spec), std::move(plant_columns)};
+  }
+
   SampledLoop<P, A> loop_;
-  AcceptanceSpec acceptance_;
+  AcceptanceMonitor acceptance_;
   std::vector<std::string> plant_columns_;
   std::vector<std::string> disturbance_columns_;
 };

@@ -10,6 +10,7 @@
 #include <concepts>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,23 +18,13 @@
 #include "afsmc/laws/law.hpp"
 #include "afsmc/reference/reference_signal.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/channel_spec.hpp"
 #include "afsmc/sim/loop_timing.hpp"
+#include "afsmc/sim/row_sink.hpp"
 #include "afsmc/sim/run_status.hpp"
 #include "afsmc/sim/trajectory.hpp"
 
 namespace afsmc::sim {
-
-//! One channel of a plant, as the loop measures it: an output reached by one actuator, tracked
-//! against one reference.
-struct ChannelSpec {
-  std::string name;           //!< e.g. "depth"
-  std::string output;         //!< trajectory column of the true output, e.g. "z"
-  std::string reference;      //!< trajectory column of its reference, e.g. "z_ref"
-  std::string actuator;       //!< trajectory column of the actual actuator, e.g. "delta_s"
-  std::string unit;           //!< SI unit of the output: "m", "rad"
-  bool angle = false;         //!< errors through the smallest signed angle
-  double actuator_limit = 0;  //!< amplitude limit of the actuator (+inf: none)
-};
 
 //! A plant the loop can fly: its state (an Eigen fixed-size vector, integrated by Boost.Odeint),
 //! the command an autopilot gives it (held over a control period), the inputs its dynamics see
@@ -93,8 +84,9 @@ concept Autopilot = requires(A& a, const A& ca, const typename P::Measurement& m
 //! is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and disturbances advancing
 //! every h. After the last step t_N = duration the final sample is logged and the run finishes;
 //! a non-finite state, command or logged value (a row with one is not written: the log ends at the
-//! last finite row), or the plant's own divergence check, stops it. step() allocates nothing
-//! (but for the reason of a divergence).
+//! last finite row), or the plant's own divergence check, stops it. Logged rows go to the sinks
+//! attached (attach, record): the loop itself keeps no log, so its memory does not grow with the
+//! run. step() allocates nothing (but for the reason of a divergence).
 template <Plant P, Autopilot<P> A>
 class SampledLoop {
  public:
@@ -110,15 +102,42 @@ class SampledLoop {
         timing_(timing),
         x_(plant_.initial_state()),
         metrics_(make_metrics()) {
-    std::vector<std::string> names{"t"};
-    plant_.columns(names);
+    names_.emplace_back("t");
+    plant_.columns(names_);
     for (std::size_t c = 0; c < C; ++c)
-      names.push_back(plant_.channel(c).reference);
-    autopilot_.columns(names);
-    row_.assign(names.size(), 0.0);
-    trajectory_ = Trajectory(std::move(names),
-                             static_cast<std::size_t>(timing_.steps / timing_.log_every) + 2);
+      names_.push_back(plant_.channel(c).reference);
+    autopilot_.columns(names_);
+    row_.assign(names_.size(), 0.0);
   }
+
+  //! Sends every logged row to `sink` from now on (its header first). Before the first step
+  //! only (std::logic_error after); the sink must outlive the loop's run.
+  void attach(RowSink& sink) {
+    if (k_ != 0) throw std::logic_error("SampledLoop::attach: the run has started");
+    sink.header(names_);
+    sinks_.push_back(&sink);
+  }
+
+  //! Keeps the whole log in memory, preallocated for every row the run can log (see Trajectory),
+  //! and returns it. For analysis in-process; the writers stream instead. Idempotent.
+  const Trajectory& record() {
+    if (!recording_) {
+      if (k_ != 0) throw std::logic_error("SampledLoop::record: the run has started");
+      recorded_ = Trajectory(max_rows());
+      recorded_.header(names_);
+      recording_ = true;
+    }
+    return recorded_;
+  }
+
+  //! The column names of a logged row: t, the plant's, the references, the autopilot's.
+  [[nodiscard]] std::span<const std::string> columns() const noexcept { return names_; }
+  //! The most rows a run logs (every log period and the final sample).
+  [[nodiscard]] std::size_t max_rows() const noexcept {
+    return static_cast<std::size_t>(timing_.steps / timing_.log_every) + 2;
+  }
+  //! Rows logged so far.
+  [[nodiscard]] std::int64_t rows() const noexcept { return rows_; }
 
   //! One control period (see the class comment). False once the run has finished or diverged.
   bool step() noexcept {
@@ -166,7 +185,8 @@ class SampledLoop {
     run([](double) {});
   }
 
-  [[nodiscard]] const Trajectory& trajectory() const noexcept { return trajectory_; }
+  //! The rows kept by record() (none without it).
+  [[nodiscard]] const Trajectory& trajectory() const noexcept { return recorded_; }
   [[nodiscard]] const RunStatus& status() const noexcept { return status_; }
   [[nodiscard]] const State& state() const noexcept { return x_; }
   [[nodiscard]] const P& plant() const noexcept { return plant_; }
@@ -205,8 +225,11 @@ class SampledLoop {
       *row++ = r[c].value;
     autopilot_.log(row);
     for (std::size_t i = 0; i < row_.size(); ++i)
-      if (!std::isfinite(row_[i])) return trajectory_.names()[i].c_str();
-    (void)trajectory_.append_row(row_);
+      if (!std::isfinite(row_[i])) return names_[i].c_str();
+    for (RowSink* sink : sinks_)
+      sink->row(row_);
+    if (recording_) recorded_.row(row_);
+    ++rows_;
     return nullptr;
   }
 
@@ -233,8 +256,12 @@ class SampledLoop {
       stepper_;
   std::int64_t k_ = 0;
   RunStatus status_;
+  std::vector<std::string> names_;
   std::vector<double> row_;
-  Trajectory trajectory_;
+  std::vector<RowSink*> sinks_;
+  std::int64_t rows_ = 0;
+  Trajectory recorded_;
+  bool recording_ = false;
 };
 
 }  // namespace afsmc::sim

@@ -8,16 +8,29 @@
 #include <utility>
 #include <vector>
 
+#include "afsmc/sim/row_sink.hpp"
+
 namespace afsmc {
 
-//! A run's logged signals: named columns of doubles, column-major, preallocated for a known
-//! number of rows so that appending a row never allocates (docs/design.md §1). Columns are fixed at
-//! construction; rows past the capacity are refused (append_row returns false), never reallocated.
-class Trajectory {
+//! A run's logged signals kept in memory: named columns of doubles, column-major, preallocated
+//! for a known number of rows so that appending a row never allocates (docs/design.md §1). Rows
+//! past the capacity are refused (append_row returns false), never reallocated. The writers do
+//! not need it (they stream, sim::RowSink); it is for analysis in-process: tests, benchmarks,
+//! scripting. As a sink, it takes its columns when attached to a run.
+class Trajectory final : public sim::RowSink {
  public:
   Trajectory() = default;
+  explicit Trajectory(std::size_t capacity) : capacity_(capacity) {}
   Trajectory(std::vector<std::string> names, std::size_t capacity)
       : names_(std::move(names)), capacity_(capacity), data_(names_.size() * capacity, 0.0) {}
+
+  //! sim::RowSink: sets the columns (and allocates the capacity for them); drops any rows.
+  void header(std::span<const std::string> names) override {
+    names_.assign(names.begin(), names.end());
+    data_.assign(names_.size() * capacity_, 0.0);
+    rows_ = 0;
+  }
+  void row(std::span<const double> values) noexcept override { (void)append_row(values); }
 
   [[nodiscard]] std::size_t columns() const noexcept { return names_.size(); }
   [[nodiscard]] std::size_t rows() const noexcept { return rows_; }

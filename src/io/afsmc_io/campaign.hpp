@@ -14,8 +14,9 @@
 
 namespace afsmc::io {
 
-//! The most runs one campaign takes (their records are kept in memory to the end).
-inline constexpr std::int64_t kMaxCampaignRuns = 100000;
+//! The most runs one campaign takes: their results are kept in memory to the end, ≈ 130 bytes
+//! per run (CampaignResults), so at most ≈ 1.3 GB.
+inline constexpr std::int64_t kMaxCampaignRuns = 10000000;
 
 //! A campaign that cannot start (bad --runs, --vary, --set or scenario): nothing has run and
 //! nothing has been written. what() names the argument.

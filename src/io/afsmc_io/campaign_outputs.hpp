@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "afsmc_io/campaign.hpp"
+#include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_record.hpp"
+#include "afsmc_io/campaign_results.hpp"
 #include "afsmc_io/campaign_summary.hpp"
 #include "afsmc_io/figures.hpp"
 
@@ -21,44 +23,38 @@ struct CampaignExecution {
 };
 
 //! runs.csv: a header row, then one row per completed run (records not run are left out), in
-//! index order: index, seed, one column per --vary key (named by the key), status (finished |
+//! index order: index, seed, one column per --vary key (named by the key, its dots made
+//! underscores: vehicle_fin_coefficient_factor), status (finished |
 //! diverged | bad_input), failure_reason (quoted when it needs it), acceptance_passed (0/1), and
 //! the columns of campaign_metrics(). Numbers in shortest round-trip form, "nan" where a value
 //! does not exist: the same records give the same bytes.
-[[nodiscard]] std::string runs_csv(const Campaign& campaign, std::span<const RunRecord> records);
+[[nodiscard]] std::string runs_csv(const Campaign& campaign, const CampaignResults& results);
 
 //! summary.json: the campaign's parameters (scenario, runs, seed and its derivation, --vary,
 //! --set), execution, outcome counts, per-metric statistics (count, missing, mean, std, min,
 //! p5, p50, p95, max, worst and its run), per --vary key the statistics of the draws, and every
 //! failed run (index, seed, status, reason).
-[[nodiscard]] std::string summary_json(const Campaign& campaign, std::span<const RunRecord> records,
+[[nodiscard]] std::string summary_json(const Campaign& campaign, const CampaignResults& results,
                                        const CampaignSummary& summary,
                                        const CampaignExecution& execution);
 
 //! summary.md: the same for a reader (tables; at most 50 failed runs listed).
-[[nodiscard]] std::string summary_markdown(const Campaign& campaign,
-                                           std::span<const RunRecord> records,
+[[nodiscard]] std::string summary_markdown(const Campaign& campaign, const CampaignResults& results,
                                            const CampaignSummary& summary,
                                            const CampaignExecution& execution);
 
 //! envelope.csv: per instant of campaign.grid(): t, then for z [m] and psi [rad] the min, p5,
-//! p50, p95 and max over the finished runs (z_min, z_p5, …, psi_max), and runs (how many runs
-//! have a value there). Empty string when no run finished.
-[[nodiscard]] std::string envelope_csv(const Campaign& campaign,
-                                       std::span<const RunRecord> records);
-
-//! The campaign's figures, for DIR/figures/: histograms_depth and histograms_heading (one panel
-//! per metric over the finished runs, binned here into ⌈√n⌉ bins, 5 to 40, data inline), and,
-//! when a run finished, envelope_depth and envelope_heading (min–max and p5–p95 bands and the
-//! median vs time, from ../envelope.csv).
-[[nodiscard]] std::vector<FigureScript> campaign_figure_scripts(const Campaign& campaign,
-                                                                std::span<const RunRecord> records);
+//! p50, p95 and max over the finished runs (z_min, z_p5, …, psi_max), runs (how many runs
+//! have a value there: min and max are over them) and quantile_runs (those the quantiles are
+//! over: the finished runs of index < EnvelopeAccumulator::kQuantileRuns). Empty string when no
+//! run finished.
+[[nodiscard]] std::string envelope_csv(const Campaign& campaign, const CampaignResults& results);
 
 //! Writes runs.csv, summary.json, summary.md and envelope.csv into `dir` (created if needed;
 //! each file complete or not at all) and, when `figures`, renders campaign_figure_scripts into
 //! dir/figures (gnuplot). Returns the figure report (empty without figures).
 FigureReport write_campaign_outputs(const std::filesystem::path& dir, const Campaign& campaign,
-                                    std::span<const RunRecord> records,
+                                    const CampaignResults& results,
                                     const CampaignExecution& execution, bool figures);
 
 }  // namespace afsmc::io

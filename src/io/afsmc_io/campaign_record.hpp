@@ -2,9 +2,7 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace afsmc::io {
@@ -30,16 +28,19 @@ struct CampaignMetric {
 //! The channels a campaign records (the REMUS depth and heading; campaigns of other plants come
 //! with them, see docs/architecture.md).
 inline constexpr std::size_t kCampaignChannels = 2;
-inline constexpr std::size_t kCampaignMetricCount = 14;
+inline constexpr std::size_t kCampaignMetricsPerChannel = 6;
+inline constexpr std::size_t kCampaignMetricCount = 2 * kCampaignMetricsPerChannel + 2;
 
-//! The metrics of runs.csv, in column order: per channel (depth_, heading_) iae, settling_time,
-//! steady_state_error, total_variation_rate, high_frequency_power, saturation_fraction of
-//! afsmc::ChannelMetricsResult (SI units, radians), then the acceptance's final errors
+//! The metrics of runs.csv, in column order: per channel (depth_, heading_) iae,
+//! settling_time, steady_state_error, actuator_variation, high_frequency_power,
+//! saturation_fraction as metric_fields() reports them (angles in degrees, the unit in the
+//! name: depth_iae_m_s, heading_iae_deg_s), then the acceptance's final errors
 //! final_depth_error_m (z_ref − z) and final_heading_error_deg (ssa(ψ_ref − ψ)).
 [[nodiscard]] const std::array<CampaignMetric, kCampaignMetricCount>& campaign_metrics() noexcept;
 
-//! Everything a campaign keeps of one run. Small and self-contained: a run's trajectory is
-//! reduced to its envelope samples as soon as the run ends.
+//! What a campaign learns of one run: its outcome, metrics and the samples of its envelope. A
+//! run's trajectory is reduced to this as soon as it ends, and the record to its columns in
+//! CampaignResults.
 struct RunRecord {
   std::int64_t index = 0;     //!< run index i, 0 … N−1
   std::int64_t seed = 0;      //!< its simulation.seed, run_seed(S, i)
@@ -51,13 +52,5 @@ struct RunRecord {
   //! Depth z [m] and heading ψ [rad] on the campaign's EnvelopeGrid; empty unless finished.
   std::vector<double> envelope_z, envelope_psi;
 };
-
-//! Records as bytes, to move them between the processes of one campaign (MPI ranks of one
-//! build on one kind of machine: native byte order and IEEE doubles, copied bit for bit).
-void encode_records(std::span<const RunRecord> records, std::string& out);
-
-//! The records of encode_records' output, or of several outputs one after the other. Throws
-//! std::runtime_error on a truncated or malformed buffer.
-[[nodiscard]] std::vector<RunRecord> decode_records(std::string_view bytes);
 
 }  // namespace afsmc::io

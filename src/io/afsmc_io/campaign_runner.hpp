@@ -6,15 +6,9 @@
 
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_record.hpp"
+#include "afsmc_io/campaign_results.hpp"
 
 namespace afsmc::io {
-
-//! A half-open range of run indices [begin, end).
-struct RunRange {
-  std::int64_t begin = 0;
-  std::int64_t end = 0;
-  [[nodiscard]] std::int64_t size() const noexcept { return end - begin; }
-};
 
 //! The contiguous block of the N runs that process `rank` of `size` flies:
 //! [⌊rank·N/size⌋, ⌊(rank+1)·N/size⌋) — blocks differ in length by at most one run.
@@ -30,10 +24,11 @@ struct RunControl {
 };
 
 //! Flies runs [range.begin, range.end) of `campaign` in parallel (tbb::parallel_for, one task
-//! per run, work-stealing), storing each record at its index − range.begin: the result does not
-//! depend on the thread count or the order in which runs execute. Rethrows the first exception
-//! a run throws (an output it cannot write).
-[[nodiscard]] std::vector<RunRecord> run_campaign(const Campaign& campaign, RunRange range,
-                                                  const RunControl& control);
+//! per run, work-stealing), reducing each run's record into the results at its index as it
+//! ends: the result does not depend on the thread count or the order in which runs execute, and
+//! memory grows by O(1) per run (CampaignResults). Rethrows the first exception a run throws (an
+//! output it cannot write).
+[[nodiscard]] CampaignResults run_campaign(const Campaign& campaign, RunRange range,
+                                           const RunControl& control);
 
 }  // namespace afsmc::io

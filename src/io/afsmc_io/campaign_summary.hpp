@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "afsmc_io/campaign_record.hpp"
+#include "afsmc_io/campaign_results.hpp"
 #include "afsmc_io/sample_statistics.hpp"
 
 namespace afsmc::io {
@@ -21,9 +22,7 @@ struct CampaignSummary {
   std::vector<SampleSummary> drawn;  //!< per --vary argument, over the completed runs
 };
 
-//! Summarizes `records` (any order of indices; records not run are skipped). `vary_count` is
-//! the number of --vary arguments (each record holds as many drawn values).
-[[nodiscard]] CampaignSummary summarize_campaign(std::span<const RunRecord> records,
-                                                 std::size_t vary_count);
+//! Summarizes a campaign's results (runs not run are skipped).
+[[nodiscard]] CampaignSummary summarize_campaign(const CampaignResults& results);
 
 }  // namespace afsmc::io

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/channel_spec.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/figures.hpp"
 
@@ -17,9 +18,11 @@ struct ComparisonEntry {
   std::string status;             //!< "finished" | "diverged"
   ChannelMetricsResult depth, heading;
   Acceptance acceptance;
+  std::vector<sim::ChannelSpec> channels;  //!< the run's channels (depth, heading): their units
 };
 
-//! comparison.csv: one row per controller, one column per metric (SI units, radians).
+//! comparison.csv: one row per controller, one column per metric of each channel, named
+//! CHANNEL_METRIC_UNIT as metric_fields() reports them (angles in degrees).
 [[nodiscard]] std::string comparison_csv(const std::vector<ComparisonEntry>& entries);
 
 //! comparison.json: the same as an object per controller.
@@ -30,10 +33,13 @@ struct ComparisonEntry {
 [[nodiscard]] std::string comparison_markdown(const std::string& scenario,
                                               const std::vector<ComparisonEntry>& entries);
 
-//! Overlay figures (depth, heading, stern planes, rudders of every controller on one plot),
-//! as gnuplot scripts that read each run's trajectory.csv; paths relative to `figures_dir`.
-[[nodiscard]] std::vector<FigureScript> overlay_scripts(
-    const std::filesystem::path& figures_dir, const std::string& scenario,
-    const std::vector<ComparisonEntry>& entries);
+//! Overlay figures for DIR/figures/ (depth, heading, stern planes, rudders): one panel per
+//! controller, stacked on one time axis with the same y range, the reference in each, the fin
+//! limits from `options` (its title is not used: `scenario` heads them), as gnuplot scripts
+//! (common.gp reads each run's trajectory.csv once; paths relative to `figures_dir`).
+[[nodiscard]] std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_dir,
+                                                        const std::string& scenario,
+                                                        const std::vector<ComparisonEntry>& entries,
+                                                        const FigureOptions& options = {});
 
 }  // namespace afsmc::io

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "afsmc/scenario.hpp"
@@ -9,17 +10,48 @@
 
 namespace afsmc::io {
 
-//! trajectory.csv: a header row of column names, then one row per logged sample; numbers in
-//! shortest round-trip form (so equal runs give equal bytes), "nan" where a value does not exist.
+//! trajectory.csv of rows kept in memory (sim::Run::record): a header row of column names, then
+//! one row per logged sample; numbers in shortest round-trip form (so equal runs give equal
+//! bytes) — the bytes RunWriter streams.
 [[nodiscard]] std::string trajectory_csv(const Trajectory& trajectory);
 
 //! metrics.json: the run's status; per channel its law (controller, parameters, final adapted
 //! values, outer loop), its unit and metrics.
 [[nodiscard]] std::string metrics_json(const sim::Run& run, const Scenario& scenario);
 
-//! Writes trajectory.csv, metrics.json and scenario.resolved.toml into `dir` (created if
-//! needed), each complete or not at all. Throws std::runtime_error naming a file it cannot write.
-void write_run_outputs(const std::filesystem::path& dir, const sim::Run& run,
-                       const Scenario& scenario);
+class CsvWriter;
+}  // namespace afsmc::io
+namespace afsmc::sim {
+class BackgroundSink;
+}  // namespace afsmc::sim
+namespace afsmc::io {
+
+//! A run's output files in `dir`, written as it flies: trajectory.csv streams row by row
+//! (CsvWriter, attached to the run before it starts), metrics.json and scenario.resolved.toml
+//! follow when it has ended. Memory does not grow with the run. `dir` is meant to be a staging
+//! folder (OutputFolder): a run that stops half-way leaves no folder that looks complete.
+class RunWriter {
+ public:
+  //! Creates `dir` (if needed) and trajectory.csv in it, and attaches it to `run`, which must
+  //! not have started. With `background`, the rows are formatted and written on a thread of
+  //! their own while the run flies (sim::BackgroundSink): for a single run, whose wall time it
+  //! nearly halves; a campaign, whose runs fill the cores already, writes in place.
+  //! std::runtime_error naming what it cannot create.
+  RunWriter(const std::filesystem::path& dir, sim::Run& run, bool background = true);
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+  RunWriter(RunWriter&&) noexcept;
+  RunWriter& operator=(RunWriter&&) noexcept;
+  ~RunWriter();
+
+  //! After the run: completes trajectory.csv, writes metrics.json and scenario.resolved.toml.
+  //! std::runtime_error naming a file it could not write (e.g. the disk is full).
+  void finish(const sim::Run& run, const Scenario& scenario);
+
+ private:
+  std::filesystem::path dir_;
+  std::unique_ptr<CsvWriter> trajectory_;
+  std::unique_ptr<sim::BackgroundSink> background_;
+};
 
 }  // namespace afsmc::io

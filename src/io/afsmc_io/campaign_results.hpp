@@ -1,0 +1,122 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "afsmc_io/campaign_record.hpp"
+#include "afsmc_io/envelope.hpp"
+
+namespace afsmc::io {
+
+//! A half-open range of run indices [begin, end).
+struct RunRange {
+  std::int64_t begin = 0;
+  std::int64_t end = 0;
+  [[nodiscard]] std::int64_t size() const noexcept { return end - begin; }
+  [[nodiscard]] bool contains(std::int64_t i) const noexcept { return i >= begin && i < end; }
+};
+
+//! The envelope of many runs' depth and heading on one grid, in memory that does not grow with
+//! the number of runs beyond its quantile sample: min, max and the count of runs with a value
+//! are exact over every run added; the quantiles p5, p50, p95 are those of the runs with index
+//! < kQuantileRuns (a sample of the campaign, fixed by the indices, so the same whatever the
+//! order, thread or process that adds them).
+class EnvelopeAccumulator {
+ public:
+  static constexpr std::int64_t kQuantileRuns = 2000;
+
+  EnvelopeAccumulator() = default;
+  EnvelopeAccumulator(std::size_t points, std::size_t columns);
+
+  //! Run `index`'s samples, one vector per column (NaN where it has none). Thread-safe.
+  void add(std::int64_t index, const std::vector<std::vector<double>>& samples);
+  //! Adds another accumulator's runs (of other indices).
+  void merge(const EnvelopeAccumulator& other);
+
+  [[nodiscard]] std::size_t points() const noexcept { return points_; }
+  [[nodiscard]] std::int64_t runs() const noexcept { return runs_; }
+  //! Column c's bands: min, max, count exact; p5, p50, p95 over the quantile sample.
+  [[nodiscard]] EnvelopeBands bands(std::size_t column) const;
+  //! How many runs the quantiles are drawn from (those of index < kQuantileRuns).
+  [[nodiscard]] std::int64_t quantile_runs() const noexcept {
+    return static_cast<std::int64_t>(sample_.size());
+  }
+
+  void encode(std::string& out) const;
+  //! Reads what encode wrote at `bytes` (advanced past it); std::runtime_error if malformed.
+  void decode(std::string_view& bytes);
+
+ private:
+  std::size_t points_ = 0, columns_ = 0;
+  std::int64_t runs_ = 0;
+  std::vector<std::vector<double>> min_, max_;    // per column, per instant
+  std::vector<std::vector<std::int64_t>> count_;  // per column, per instant
+  std::vector<std::pair<std::int64_t, std::vector<std::vector<double>>>> sample_;  // by index
+  std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
+};
+
+//! Everything a campaign keeps of its runs, in memory of O(1) per run: per run of its range,
+//! the outcome, the acceptance, the metrics and the drawn values in columns (8·(14 + k) + 2
+//! bytes); the reasons of the runs that failed; and the envelope of the finished runs' depth and
+//! heading (EnvelopeAccumulator). A run's trajectory is never kept: its record is reduced to this
+//! as soon as it ends.
+class CampaignResults {
+ public:
+  CampaignResults() = default;
+  //! Room for the runs of `range`, none completed; `vary_count` drawn values per run and the
+  //! envelope on a grid of `points` instants.
+  CampaignResults(RunRange range, std::size_t vary_count, std::size_t points);
+
+  //! Stores a run's record (its index in the range; envelope samples, when it has them, go to
+  //! the envelope). Thread-safe for distinct indices.
+  void put(const RunRecord& record);
+
+  [[nodiscard]] RunRange range() const noexcept { return range_; }
+  [[nodiscard]] std::size_t vary_count() const noexcept { return vary_count_; }
+  //! Run `index`'s record (without envelope samples); outcome not_run if it did not run.
+  [[nodiscard]] RunRecord at(std::int64_t index) const;
+  [[nodiscard]] RunOutcome outcome(std::int64_t index) const noexcept {
+    return static_cast<RunOutcome>(outcome_[slot(index)]);
+  }
+  //! `f(record)` for every completed run, in index order (one record object reused).
+  void for_each(const std::function<void(const RunRecord&)>& f) const;
+  //! Metric m (campaign_metrics() order) of every finished run in index order, and their
+  //! indices.
+  [[nodiscard]] std::vector<double> finished_metric(std::size_t m,
+                                                    std::vector<std::int64_t>* indices) const;
+  [[nodiscard]] const EnvelopeAccumulator& envelope() const noexcept { return envelope_; }
+
+  //! The results of another range, adjacent or not, into these (whose range grows to cover it).
+  void merge(CampaignResults&& other);
+
+  //! As bytes, to move them between the processes of one campaign (MPI ranks of one build on one
+  //! kind of machine: native byte order and IEEE doubles, copied bit for bit).
+  void encode(std::string& out) const;
+  //! The results encoded one after the other in `bytes`, merged. std::runtime_error on a
+  //! truncated or malformed buffer.
+  [[nodiscard]] static CampaignResults decode(std::string_view bytes);
+
+ private:
+  [[nodiscard]] std::size_t slot(std::int64_t index) const noexcept {
+    return static_cast<std::size_t>(index - range_.begin);
+  }
+
+  RunRange range_;
+  std::size_t vary_count_ = 0;
+  std::vector<std::uint8_t> outcome_, passed_;
+  std::vector<std::int64_t> seed_;
+  std::vector<double> metrics_;                                // kCampaignMetricCount per run
+  std::vector<double> drawn_;                                  // vary_count_ per run
+  std::vector<std::pair<std::int64_t, std::string>> reasons_;  // of the failed runs, by index
+  std::unique_ptr<std::mutex> reasons_mutex_ = std::make_unique<std::mutex>();
+  EnvelopeAccumulator envelope_;
+};
+
+}  // namespace afsmc::io

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/channel_spec.hpp"
+
+namespace afsmc::io {
+
+//! The unit a channel's output is reported in: degrees for an angle, else its SI unit.
+[[nodiscard]] std::string output_unit(const sim::ChannelSpec& channel);
+//! The unit its actuator is reported in: degrees for "rad", else its SI unit.
+[[nodiscard]] std::string actuator_unit(const sim::ChannelSpec& channel);
+//! The unit as it goes into a name: "deg", "m", "N_m" ("·" → "_", "²" → "2", "/" → "_per_").
+[[nodiscard]] std::string unit_in_name(std::string_view unit);
+
+//! One reported metric of a channel, the same in metrics.json, comparison.csv/json/md and
+//! runs.csv: its name with its unit (iae_deg_s: every angle in degrees, the unit in the name),
+//! its value in that unit, the unit as printed, and what it means.
+struct MetricField {
+  std::string name;     //!< e.g. "iae_deg_s"
+  std::string base;     //!< the name without its unit, e.g. "iae"
+  double value = 0;     //!< in `unit`
+  std::string unit;     //!< e.g. "deg·s"
+  std::string meaning;  //!< one line
+};
+
+//! The metrics of a channel (afsmc::ChannelMetricsResult) as reported, in a fixed order.
+[[nodiscard]] std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
+                                                     const ChannelMetricsResult& metrics);
+
+}  // namespace afsmc::io
