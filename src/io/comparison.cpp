@@ -1,44 +1,30 @@
 #include "afsmc_io/comparison.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "afsmc/math/angle.hpp"
+#include "afsmc_io/metric_fields.hpp"
 #include "afsmc_io/text_format.hpp"
+#include "gnuplot_script.hpp"
 
 namespace afsmc::io {
 
 namespace {
 
-// The metrics a comparison reports, per channel: name, accessor, unit of the CSV/JSON value,
-// and how the Markdown table shows it (a scale and a unit for angles).
-struct Metric {
-  const char* name;
-  double ChannelMetricsResult::*member;
-  bool angle;  // in the channel's unit: degrees for heading errors in the Markdown table
-  double md_scale;
-  const char* md_unit;
-};
-
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-const std::vector<Metric>& metrics() {
-  static const std::vector<Metric> m{
-      {"iae", &ChannelMetricsResult::iae, true, 1.0, "unit·s"},
-      {"itae", &ChannelMetricsResult::itae, true, 1.0, "unit·s²"},
-      {"overshoot", &ChannelMetricsResult::overshoot, false, 100.0, "%"},
-      {"rise_time_s", &ChannelMetricsResult::rise_time, false, 1.0, "s"},
-      {"settling_time_s", &ChannelMetricsResult::settling_time, false, 1.0, "s"},
-      {"steady_state_error", &ChannelMetricsResult::steady_state_error, true, 1.0, "unit"},
-      {"control_effort_rad2s", &ChannelMetricsResult::control_effort, false, kDeg * kDeg, "deg²·s"},
-      {"total_variation_rad_per_s", &ChannelMetricsResult::total_variation_rate, false, kDeg,
-       "deg/s"},
-      {"high_frequency_power_rad2", &ChannelMetricsResult::high_frequency_power, false, kDeg * kDeg,
-       "deg²"},
-      {"saturation_fraction", &ChannelMetricsResult::saturation_fraction, false, 100.0, "%"},
-  };
-  return m;
+//! Entry e's metrics of channel c as reported (metric_fields).
+std::vector<MetricField> fields(const ComparisonEntry& e, std::size_t c) {
+  if (c >= e.channels.size())
+    throw std::invalid_argument("comparison: the entry of " + e.controller + " has no channel " +
+                                std::to_string(c));
+  return metric_fields(e.channels[c], c == 0 ? e.depth : e.heading);
 }
 
 //! A table number: 4 significant digits, scientific notation for the very small and large.
@@ -52,18 +38,18 @@ std::string table_number(double v) {
 
 std::string comparison_csv(const std::vector<ComparisonEntry>& entries) {
   std::string out = "controller,status,passed";
-  for (const char* channel : {"depth", "heading"})
-    for (const auto& m : metrics())
-      out += fmt::format(",{}_{}", channel, m.name);
+  if (!entries.empty())
+    for (std::size_t c = 0; c < 2; ++c)
+      for (const MetricField& f : fields(entries.front(), c))
+        out += fmt::format(",{}_{}", entries.front().channels[c].name, f.name);
   out += '\n';
   for (const auto& e : entries) {
     out += fmt::format("{},{},{}", e.controller, e.status, e.acceptance.passed() ? 1 : 0);
-    for (const auto* r : {&e.depth, &e.heading}) {
-      for (const auto& m : metrics()) {
+    for (std::size_t c = 0; c < 2; ++c)
+      for (const MetricField& f : fields(e, c)) {
         out += ',';
-        append_number(out, r->*m.member);
+        append_number(out, f.value);
       }
-    }
     out += '\n';
   }
   return out;
@@ -71,19 +57,19 @@ std::string comparison_csv(const std::vector<ComparisonEntry>& entries) {
 
 std::string comparison_json(const std::string& scenario,
                             const std::vector<ComparisonEntry>& entries) {
-  std::string out = fmt::format("{{\n  \"scenario\": \"{}\",\n  \"controllers\": [\n", scenario);
+  std::string out =
+      fmt::format("{{\n  \"scenario\": {},\n  \"controllers\": [\n", quoted_string(scenario));
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto& e = entries[i];
-    out += fmt::format(
-        "    {{\"controller\": \"{}\", \"status\": \"{}\", \"passed\": {}, \"run_dir\": \"{}\"",
-        e.controller, e.status, e.acceptance.passed() ? "true" : "false",
-        e.run_dir.filename().string());
-    for (const auto& [channel, r] :
-         {std::pair{"depth", &e.depth}, std::pair{"heading", &e.heading}}) {
-      out += fmt::format(", \"{}\": {{", channel);
-      for (std::size_t k = 0; k < metrics().size(); ++k)
-        out += fmt::format("{}\"{}\": {}", k ? ", " : "", metrics()[k].name,
-                           json_number(r->*metrics()[k].member));
+    out +=
+        fmt::format("    {{\"controller\": {}, \"status\": \"{}\", \"passed\": {}, \"run_dir\": {}",
+                    quoted_string(e.controller), e.status, e.acceptance.passed() ? "true" : "false",
+                    quoted_string(e.run_dir.filename().string()));
+    for (std::size_t c = 0; c < 2; ++c) {
+      out += fmt::format(", {}: {{", quoted_string(e.channels.at(c).name));
+      const std::vector<MetricField> f = fields(e, c);
+      for (std::size_t k = 0; k < f.size(); ++k)
+        out += fmt::format("{}\"{}\": {}", k ? ", " : "", f[k].name, json_number(f[k].value));
       out += "}";
     }
     out += i + 1 < entries.size() ? "},\n" : "}\n";
@@ -95,34 +81,29 @@ std::string comparison_markdown(const std::string& scenario,
                                 const std::vector<ComparisonEntry>& entries) {
   std::string md = fmt::format(
       "# Comparison on `{}`\n\nSame plant, same current realization "
-      "(same seed), same references for every controller.\n",
-      scenario);
-  for (const auto& [channel, unit, scale] :
-       {std::tuple{"depth", "m", 1.0}, std::tuple{"heading", "deg", kDeg}}) {
-    md += fmt::format("\n## {}\n\n| controller | status | passed |", channel);
-    for (const auto& m : metrics()) {
-      std::string u = m.md_unit;
-      if (m.angle) u.replace(u.find("unit"), 4, unit);
-      std::string label = m.name;  // the CSV name without its SI unit suffix
-      for (const char* suffix : {"_rad2s", "_rad_per_s", "_rad2", "_s"})
-        if (label.ends_with(suffix)) label.resize(label.size() - std::string_view(suffix).size());
-      md += fmt::format(" {} [{}] |", label, u);
-    }
+      "(same seed), same references for every controller. Angles in degrees.\n",
+      md_cell(scenario));
+  for (std::size_t c = 0; c < 2 && !entries.empty(); ++c) {
+    md += fmt::format("\n## {}\n\n| controller | status | passed |",
+                      entries.front().channels.at(c).name);
+    const std::vector<MetricField> head = fields(entries.front(), c);
+    for (const MetricField& f : head)
+      md += f.unit.empty() ? fmt::format(" {} |", f.base)
+                           : fmt::format(" {} [{}] |", f.base, f.unit == "percent" ? "%" : f.unit);
     md += "\n|---|---|---|";
-    for (std::size_t k = 0; k < metrics().size(); ++k)
+    for (std::size_t k = 0; k < head.size(); ++k)
       md += "---|";
     md += "\n";
     for (const auto& e : entries) {
-      const auto& r = std::string(channel) == "depth" ? e.depth : e.heading;
-      md += fmt::format("| {} | {} | {} |", e.controller, e.status,
+      md += fmt::format("| {} | {} | {} |", md_cell(e.controller), e.status,
                         e.acceptance.passed() ? "yes" : "no");
-      for (const auto& m : metrics())
-        md += fmt::format(" {} |", table_number(r.*m.member * (m.angle ? scale : m.md_scale)));
+      for (const MetricField& f : fields(e, c))
+        md += fmt::format(" {} |", table_number(f.value));
       md += "\n";
     }
   }
   md +=
-      "\n`passed`: depth within ±0.5 m and heading within ±1° held to the end, fins within their "
+      "\n`passed`: each channel held within its tolerance to the end, fins within their "
       "limit. high_frequency_power: power of the actual fin signal above 1 Hz (chattering "
       "index).\n";
   return md;
@@ -130,43 +111,126 @@ std::string comparison_markdown(const std::string& scenario,
 
 std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_dir,
                                           const std::string& scenario,
-                                          const std::vector<ComparisonEntry>& entries) {
+                                          const std::vector<ComparisonEntry>& entries,
+                                          const FigureOptions& options) {
+  if (entries.empty()) return {};
+  // common.gp: the look, and per controller one datablock $runN read from its trajectory.csv:
+  // 1 t, 2 z, 3 z_ref, 4 ψ unwrapped, 5 ψ_d nearest ψ [°], 6 δ_s, 7 δ_r [°].
+  std::string common =
+      "# afsmc comparison overlays: what every overlay script of this folder loads first: the\n"
+      "# look, then each controller's run read once per gnuplot session from its\n"
+      "# trajectory.csv into $runN (1 t [s], 2 z [m], 3 z_ref [m], 4 heading psi unwrapped [deg],\n"
+      "# 5 psi_ref at its angle nearest psi [deg], 6 delta_s [deg], 7 delta_r [deg]).\n";
+  common += gp::style();
+  const double limit = options.fin_limit_rad;
+  common += fmt::format("afsmc_fin_limit = {}  # the fins' amplitude limit [°]; NaN: none drawn\n",
+                        std::isfinite(limit) && limit > 0 ? gp::number(limit * kDeg) : "NaN");
+  common +=
+      "if (!exists(\"afsmc_runs_of\") || afsmc_runs_of ne GPVAL_PWD) {\n"
+      "  set datafile separator ','\n  set datafile columnheaders\n"
+      "  deg(x) = x*180/pi\n"
+      "  ssa(a) = a - 2*pi*ceil((a - pi)/(2*pi))\n"
+      "  unwrap(x) = (afsmc_uw_off = afsmc_uw_prev != afsmc_uw_prev ? 0 : x - afsmc_uw_prev > "
+      "pi ? afsmc_uw_off - 2*pi : x - afsmc_uw_prev < -pi ? afsmc_uw_off + 2*pi : "
+      "afsmc_uw_off, afsmc_uw_prev = x, x + afsmc_uw_off)\n";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto data = std::filesystem::relative(entries[i].run_dir / "trajectory.csv", figures_dir);
+    common += fmt::format(
+        "  # {0}\n  afsmc_uw_prev = NaN\n  afsmc_uw_off = 0\n  set table $run{1}\n"
+        "  plot {2} using (column(\"t\")):(column(\"z\")):(column(\"z_ref\")):(afsmc_psi = "
+        "unwrap(column(\"psi\")), deg(afsmc_psi)):(deg(afsmc_psi + ssa(column(\"psi_ref\") - "
+        "column(\"psi\")))):(deg(column(\"delta_s\"))):(deg(column(\"delta_r\"))) with table\n"
+        "  unset table\n",
+        entries[i].controller, i + 1, gp::quote(data.string()));
+  }
+  common +=
+      "  afsmc_runs_of = GPVAL_PWD\n}\n"
+      "set datafile separator whitespace\nset datafile nocolumnheaders\n";
+  std::vector<FigureScript> scripts{{"common", common, false}};
+
   struct Overlay {
     const char* name;
-    const char* caption;
+    const char* what;  // title, before the reference
+    std::string reference;
     const char* ylabel;
-    const char* expr;
-    const char* settings;
+    int column, reference_column;  // in $runN; 0: none
+    bool reversed, fin;
   };
   const Overlay overlays[] = {
-      {"depth", "depth, every controller", "depth z [m] (positive down)", "(column(\"z\"))",
-       "set yrange [*:*] reverse\n"},
-      {"heading", "heading, every controller", "heading psi [deg]", "(column(\"psi\")*180/pi)", ""},
-      {"stern_planes", "stern-plane deflection, every controller", "delta_s [deg]",
-       "(column(\"delta_s\")*180/pi)", ""},
-      {"rudders", "rudder deflection, every controller", "delta_r [deg]",
-       "(column(\"delta_r\")*180/pi)", ""},
+      {"depth", "depth z", options.depth_reference, "z [m]", 2, 3, true, false},
+      {"heading", "heading ψ", options.heading_reference, "ψ [°]", 4, 5, false, false},
+      {"stern_planes", "stern planes δ_s", "", "δ_s [°]", 6, 0, false, true},
+      {"rudders", "rudders δ_r", "", "δ_r [°]", 7, 0, false, true},
   };
-  std::vector<FigureScript> scripts;
+  const std::size_t n = entries.size();
+  // Panels stacked, one per controller, sharing the time axis and the y range.
+  const int height = static_cast<int>(std::min<std::size_t>(150 + 190 * n, 2000));
+  const double top = 1.0 - 95.0 / height, bottom = 70.0 / height;
+  const double step = (top - bottom) / static_cast<double>(n), gap = 12.0 / height;
   for (const auto& o : overlays) {
+    std::string title = fmt::format("{}: {}", scenario, o.what);
+    if (!o.reference.empty()) title += fmt::format(", reference {}", o.reference);
+    title += n > 1 ? ", one panel per controller" : "";
     std::string s = fmt::format(
-        "# afsmc comparison overlay '{0}': {1}. Run from this directory: gnuplot {0}.gp\n"
-        "set encoding utf8\nset datafile separator ','\nset datafile columnheaders\n"
-        "set title '{2}: {1}' noenhanced\nset xlabel 'time t [s]'\nset ylabel '{3}' noenhanced\n"
-        "set grid\nset key outside right top noenhanced\nset autoscale xfix\n{4}",
-        o.name, o.caption, scenario, o.ylabel, o.settings);
-    s += "do for [ext in 'png svg'] {\n"
-         "  if (ext eq 'png') { set terminal pngcairo size 1000,600 noenhanced font 'Sans,12' }"
-         " else { set terminal svg size 1000,600 dynamic noenhanced font 'Sans,12' background rgb "
-         "'white' }\n";
-    s += fmt::format("  set output '{}.'.ext\n  plot", o.name);
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const auto data =
-          std::filesystem::relative(entries[i].run_dir / "trajectory.csv", figures_dir);
-      s += fmt::format("{}'{}' using (column(\"t\")):{} with lines lw 2 title '{}'",
-                       i ? ", \\\n       " : " ", data.string(), o.expr, entries[i].controller);
+        "# afsmc comparison overlay '{0}': {1} of every controller, one panel each (the same\n"
+        "# axes). Run from this directory: gnuplot {0}.gp; gnuplot figures.gp draws all.\n"
+        "reset\nload 'common.gp'\n",
+        o.name, o.what);
+    // The y range every panel shares.
+    if (o.fin) {
+      s += "if (afsmc_fin_limit == afsmc_fin_limit) { afsmc_lo = -1.18*afsmc_fin_limit; afsmc_hi = "
+           "1.18*afsmc_fin_limit } else {\n";
+    } else {
+      s += "if (1) {\n";
     }
-    s += "\n  set output\n}\n";
+    s += "  afsmc_lo = NaN\n  afsmc_hi = NaN\n";
+    for (std::size_t i = 0; i < n; ++i)
+      for (const int c : {o.column, o.reference_column}) {
+        if (c == 0) continue;
+        s += fmt::format(
+            "  stats $run{0} using {1} nooutput\n"
+            "  afsmc_lo = afsmc_lo == afsmc_lo && afsmc_lo < STATS_min ? afsmc_lo : STATS_min\n"
+            "  afsmc_hi = afsmc_hi == afsmc_hi && afsmc_hi > STATS_max ? afsmc_hi : STATS_max\n",
+            i + 1, c);
+      }
+    s += "  afsmc_pad = afsmc_hi > afsmc_lo ? 0.06*(afsmc_hi - afsmc_lo) : 0.5\n"
+         "  afsmc_lo = afsmc_lo - afsmc_pad\n  afsmc_hi = afsmc_hi + afsmc_pad\n}\n";
+    s += o.reversed ? "set yrange [afsmc_hi:afsmc_lo]\n" : "set yrange [afsmc_lo:afsmc_hi]\n";
+    s += fmt::format(
+        "set autoscale xfix\nset ylabel {}\nset xzeroaxis lt -1 lw 0.5\n"
+        "set lmargin at screen {}\nset rmargin at screen {}\n",
+        gp::quote(o.ylabel), gp::kLeft, gp::kRight);
+    std::string body = fmt::format("  set multiplot title {} noenhanced\n", gp::quote(title));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double panel_top = top - step * static_cast<double>(i);
+      const double panel_bottom = panel_top - step + gap;
+      const bool last = i + 1 == n;
+      body += fmt::format(
+          "  set tmargin at screen {}\n  set bmargin at screen {}\n"
+          "  set label 1 {} noenhanced at graph 0.01, graph 0.92 left front font ',12' "
+          "boxed\n",
+          panel_top, panel_bottom, gp::quote(entries[i].controller));
+      body += last ? "  set format x '%g'\n  set xlabel 'time t [s]'\n"
+                   : "  set format x ''\n  unset xlabel\n";
+      if (i > 0) body += "  unset key\n";
+      std::vector<std::string> elements{
+          fmt::format("$run{} using 1:{} with lines ls 1 lw {} title {}", i + 1, o.column,
+                      o.fin ? "1" : "2", gp::quote(o.fin ? "actual" : "vehicle"))};
+      if (o.reference_column != 0)
+        elements.push_back(fmt::format("$run{} using 1:{} with lines ls 2 title 'reference'", i + 1,
+                                       o.reference_column));
+      const std::string plot = fmt::format("plot {}", fmt::join(elements, ", "));
+      if (o.fin)
+        body += fmt::format(
+            "  if (afsmc_fin_limit == afsmc_fin_limit) {{\n    {}, afsmc_fin_limit with lines ls "
+            "4 title sprintf('limit ±%.4g°', afsmc_fin_limit), -afsmc_fin_limit with lines ls 4 "
+            "notitle\n  }} else {{\n    {}\n  }}\n",
+            plot, plot);
+      else
+        body += "  " + plot + "\n";
+    }
+    body += "  unset multiplot\n";
+    s += gp::multi_output(o.name, body, gp::kWidth, height);
     scripts.push_back({o.name, s});
   }
   return scripts;

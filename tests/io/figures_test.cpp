@@ -1,27 +1,40 @@
 #include "afsmc_io/figures.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "afsmc_io/comparison.hpp"
+#include "afsmc_io/scenario_file.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using afsmc::io::figure_scripts;
+using afsmc::io::FigureOptions;
+using afsmc::io::FigureRenderer;
 using afsmc::io::FigureReport;
+using afsmc::io::FigureScript;
+using afsmc::io::RenderOptions;
 using afsmc::io::write_run_figures;
 
 constexpr int kRules = 6;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLimit = 13.6 * kPi / 180.0;
 
 //! Every column the simulator writes, with kRules singletons per channel.
 std::vector<std::string> all_columns() {
@@ -47,25 +60,31 @@ std::vector<std::string> without(std::vector<std::string> columns,
   return columns;
 }
 
-//! A plausible value of column `name` at time t (a dive to 10 m and a turn to 170°).
+//! A plausible value of column `name` at time t: a dive to 10 m, a turn from 170° to 190° (the
+//! heading wraps from +π to −π at t ≈ 10 s; the reference 190° is logged as −170°), stern planes
+//! chattering at the limit between t = 60 and 65 s only, rudders equal to their command except
+//! before t = 10 s.
 double synthetic(const std::string& name, double t) {
   const double settle = 1.0 - std::exp(-t / 15.0);
-  const double pi = 3.14159265358979323846;
   if (name == "t") return t;
   if (name == "x") return 1.5 * t;
   if (name == "y") return 30.0 * settle * settle;
   if (name == "z") return 10.0 * settle + 0.3 * std::exp(-t / 30.0) * std::sin(t / 3.0);
   if (name == "z_ref") return 10.0;
-  if (name == "psi") return 170.0 * pi / 180.0 * settle;
-  if (name == "psi_ref") return 170.0 * pi / 180.0;
+  if (name == "psi" || name == "psi_ref") {
+    const double unwrapped = (name == "psi" ? 170.0 + 20.0 * settle : 190.0) * kPi / 180.0;
+    return unwrapped > kPi ? unwrapped - 2 * kPi : unwrapped;  // wrapped into (−π, π]
+  }
   if (name == "phi") return 0.02 * std::sin(t / 2.0);
   if (name == "theta") return -0.4 * std::exp(-t / 10.0) * std::sin(t / 5.0);
-  if (name == "delta_s" || name == "delta_s_cmd")
-    return std::clamp(-0.3 * std::exp(-t / 20.0) * std::cos(t / 4.0), -0.26, 0.26) -
-           (name == "delta_s_cmd" ? 0.01 : 0.0);
+  if (name == "delta_s" || name == "delta_s_cmd") {
+    const auto k = static_cast<long>(std::lround(t / 0.5));
+    if (t >= 60.0 && t < 65.0) return (k % 2 == 0 ? 1 : -1) * kLimit;
+    return -0.05 * std::exp(-t / 20.0) - (name == "delta_s_cmd" ? 0.01 : 0.0);
+  }
   if (name == "delta_r" || name == "delta_r_cmd")
-    return std::clamp(0.5 * std::exp(-t / 10.0), -0.26, 0.26) +
-           (name == "delta_r_cmd" ? 0.01 : 0.0);
+    return std::clamp(0.5 * std::exp(-t / 10.0), -kLimit, kLimit) +
+           (name == "delta_r_cmd" && t < 10.0 ? 0.02 : 0.0);
   if (name == "s_pitch") return std::exp(-t / 10.0) * std::cos(t);
   if (name == "s_yaw") return 2.0 * std::exp(-t / 8.0);
   if (name == "kappa_pitch") return 0.5 * settle;
@@ -80,13 +99,18 @@ double synthetic(const std::string& name, double t) {
   return 1.5;  // u, v, w, p, q, r
 }
 
-//! A fresh run directory with a trajectory.csv of `rows` rows over `csv_columns`.
-fs::path make_run_dir(const std::string& test, const std::vector<std::string>& csv_columns,
-                      int rows = 300) {
+fs::path temp_dir(const std::string& test) {
   const fs::path dir =
       fs::temp_directory_path() / fmt::format("afsmc_figures_{}_{}", test, ::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
+  return dir;
+}
+
+//! A fresh run directory with a trajectory.csv of `rows` rows (every 0.5 s) over `csv_columns`.
+fs::path make_run_dir(const std::string& test, const std::vector<std::string>& csv_columns,
+                      int rows = 300) {
+  const fs::path dir = temp_dir(test);
   std::ofstream out(dir / "trajectory.csv");
   out << fmt::format("{}\n", fmt::join(csv_columns, ","));
   for (int k = 0; k < rows; ++k) {
@@ -105,19 +129,28 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-const std::vector<std::string> kAllFigures{
-    "depth",   "heading",        "stern_planes",     "rudders",        "trajectory_3d", "current",
-    "sliding", "adaptive_gains", "singletons_pitch", "singletons_yaw", "attitude"};
+FigureOptions options(std::string title = "unit test") {
+  FigureOptions o;
+  o.title = std::move(title);
+  o.fin_limit_rad = kLimit;
+  o.depth_reference = "10 m";
+  o.heading_reference = "190°";
+  return o;
+}
 
-std::vector<std::string> names(const std::vector<afsmc::io::FigureScript>& scripts) {
+const std::vector<std::string> kAllFigures{
+    "depth",          "heading",  "stern_planes", "rudders",        "plan_view",
+    "trajectory_3d",  "current",  "sliding",      "adaptive_gains", "singletons_pitch",
+    "singletons_yaw", "attitude", "summary"};
+
+std::vector<std::string> figure_names(const std::vector<FigureScript>& scripts) {
   std::vector<std::string> n;
   for (const auto& s : scripts)
-    n.push_back(s.name);
+    if (s.figure) n.push_back(s.name);
   return n;
 }
 
-const std::string& text_of(const std::vector<afsmc::io::FigureScript>& scripts,
-                           const std::string& name) {
+const std::string& text_of(const std::vector<FigureScript>& scripts, const std::string& name) {
   for (const auto& s : scripts)
     if (s.name == name) return s.text;
   throw std::out_of_range(name);
@@ -127,105 +160,391 @@ bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
 
-//! Sets PATH for the lifetime of the guard; restores it after.
-class PathGuard {
+//! Every literal title of a script: `title '…'` (legend entries, figure and panel titles) and
+//! `set label N '…'`.
+std::vector<std::string> literal_titles(const std::string& script) {
+  std::vector<std::string> out;
+  static const std::regex re(R"((?:title|label \d+) '((?:[^']|'')*)')");
+  for (auto it = std::sregex_iterator(script.begin(), script.end(), re);
+       it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1].str());
+  return out;
+}
+
+//! Sets an environment variable for the lifetime of the guard; restores it after.
+class EnvGuard {
  public:
-  explicit PathGuard(const char* value) {
-    if (const char* old = std::getenv("PATH")) old_ = old;
-    ::setenv("PATH", value, 1);
-  }
-  ~PathGuard() {
-    if (old_)
-      ::setenv("PATH", old_->c_str(), 1);
+  EnvGuard(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    if (value)
+      ::setenv(name, value, 1);
     else
-      ::unsetenv("PATH");
+      ::unsetenv(name);
   }
-  PathGuard(const PathGuard&) = delete;
-  PathGuard& operator=(const PathGuard&) = delete;
+  ~EnvGuard() {
+    if (old_)
+      ::setenv(name_.c_str(), old_->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
+  }
+  EnvGuard(const EnvGuard&) = delete;
+  EnvGuard& operator=(const EnvGuard&) = delete;
 
  private:
+  std::string name_;
   std::optional<std::string> old_;
 };
 
-TEST(FigureScripts, ReadTheCsvByNameShowDegreesAndWriteBothFormats) {
-  const auto scripts = figure_scripts(all_columns(), "unit test");
-  EXPECT_EQ(names(scripts), kAllFigures);
+//! A fake `gnuplot` in DIR/bin: logs each invocation (its working directory) to DIR/calls.log,
+//! then does `body` (a shell fragment; $fake is the "make every figure" loop).
+fs::path fake_gnuplot(const fs::path& dir, const std::string& body) {
+  fs::create_directories(dir / "bin");
+  const fs::path exe = dir / "bin" / "gnuplot";
+  std::ofstream(exe) << fmt::format(
+      "#!/bin/sh\n"
+      "echo \"$PWD\" >> '{}'\n"
+      "make_all() {{\n"
+      "  while IFS= read -r line; do\n"
+      "    case \"$line\" in\n"
+      "      \"load '\"*) name=${{line#load \\'}}; name=${{name%.gp\\'}}\n"
+      "        printf 'PNG' > \"$name.png\"; printf '<svg/>' > \"$name.svg\"\n"
+      "        echo \"afsmc: made $name\" >&2\n"
+      "        if [ -n \"$ONE_THEN_HANG\" ]; then /bin/sleep 30; fi ;;\n"
+      "    esac\n"
+      "  done\n"
+      "}}\n"
+      "{}\n",
+      (dir / "calls.log").string(), body);
+  ::chmod(exe.c_str(), 0755);
+  return dir / "bin";
+}
+
+int lines_of(const fs::path& p) {
+  const std::string s = slurp(p);
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TEST(FigureScripts, EveryFigureLoadsCommonAndWritesPngAndSvg) {
+  const auto scripts = figure_scripts(all_columns(), options());
+  ASSERT_FALSE(scripts.empty());
+  EXPECT_EQ(scripts.front().name, "common");
+  EXPECT_FALSE(scripts.front().figure);
+  EXPECT_EQ(figure_names(scripts), kAllFigures);
   for (const auto& s : scripts) {
+    if (!s.figure) continue;
     SCOPED_TRACE(s.name);
-    EXPECT_TRUE(contains(s.text, "set datafile separator ','"));
-    EXPECT_TRUE(contains(s.text, "'../trajectory.csv'"));
-    EXPECT_TRUE(contains(s.text, "set terminal pngcairo size 1000,600"));
-    EXPECT_TRUE(contains(s.text, "set terminal svg size 1000,600"));
-    EXPECT_TRUE(contains(s.text, fmt::format("set output '{}.'.ext", s.name)));
-    EXPECT_TRUE(contains(s.text, "do for [ext in 'png svg']"));
-    EXPECT_TRUE(contains(s.text, "unit test: "));
+    EXPECT_TRUE(contains(s.text, "reset\nload 'common.gp'\n"));
+    EXPECT_TRUE(contains(s.text, "set terminal pngcairo size"));
+    EXPECT_TRUE(contains(s.text, "set terminal svg size"));
+    EXPECT_TRUE(contains(s.text, fmt::format("set output '{}.png'", s.name)) ||
+                contains(s.text, fmt::format("set output '{}.'.ext", s.name)));
+    EXPECT_TRUE(contains(s.text, "unit test: ")) << "the title heads every figure";
+    EXPECT_FALSE(contains(s.text, "trajectory.csv' using")) << "data come from common.gp";
   }
-  const std::string& heading = text_of(scripts, "heading");
-  EXPECT_TRUE(contains(heading, "(column(\"psi\")*180/pi)"));
-  EXPECT_TRUE(contains(heading, "(column(\"psi_ref\")*180/pi)"));
-  EXPECT_TRUE(contains(heading, "[deg]"));
-  const std::string& depth = text_of(scripts, "depth");
-  EXPECT_TRUE(contains(depth, "set yrange [*:*] reverse"));
-  EXPECT_TRUE(contains(depth, "(column(\"z\"))"));
-  EXPECT_TRUE(contains(depth, "depth z [m]"));
-  EXPECT_FALSE(contains(depth, "180/pi")) << "depth is in metres";
-  const std::string& path3d = text_of(scripts, "trajectory_3d");
-  EXPECT_TRUE(contains(path3d, "splot"));
-  EXPECT_TRUE(contains(path3d, "set zrange [*:*] reverse"));
-  EXPECT_TRUE(contains(text_of(scripts, "stern_planes"), "(column(\"delta_s_cmd\")*180/pi)"));
-  EXPECT_TRUE(contains(text_of(scripts, "rudders"), "(column(\"delta_r\")*180/pi)"));
-  EXPECT_TRUE(contains(text_of(scripts, "attitude"), "(column(\"theta\")*180/pi)"));
-  EXPECT_TRUE(contains(text_of(scripts, "current"), "sqrt(column(\"current_n\")**2"));
-  EXPECT_TRUE(contains(text_of(scripts, "current"), "[m/s]"));
-  const std::string& singletons = text_of(scripts, "singletons_yaw");
+  // Single-panel figures share one canvas; the summary is a 2×3 multiplot.
+  EXPECT_TRUE(contains(text_of(scripts, "depth"), "set terminal pngcairo size 1000,600"));
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "set multiplot layout 2,3"));
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "size 1500,900"));
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "κ̂"));
+}
+
+TEST(FigureScripts, CommonReadsTheCsvOnceByNameInDegreesAndUnwrapsTheHeading) {
+  const auto scripts = figure_scripts(all_columns(), options());
+  const std::string& common = text_of(scripts, "common");
+  EXPECT_TRUE(contains(common, "plot '../trajectory.csv' using (column(\"t\"))"));
+  EXPECT_TRUE(contains(common, "set datafile separator ','"));
+  EXPECT_TRUE(contains(common, "unwrap(column(\"psi\"))"));
+  EXPECT_TRUE(contains(common, "ssa(column(\"psi_ref\") - column(\"psi\"))"));
+  EXPECT_TRUE(contains(common, "(deg(column(\"delta_s\")))"));
+  EXPECT_TRUE(contains(common, "differs(column(\"delta_s_cmd\"), column(\"delta_s\"))"));
+  EXPECT_TRUE(contains(common, "(column(\"z\"))"));
+  EXPECT_FALSE(contains(common, "deg(column(\"z\"))")) << "depth is in metres";
   for (int k = 0; k < kRules; ++k)
-    EXPECT_TRUE(contains(singletons, fmt::format("(column(\"b_yaw_{}\"))", k)));
-  EXPECT_FALSE(contains(singletons, "b_pitch_"));
+    EXPECT_TRUE(contains(common, fmt::format("(column(\"b_yaw_{}\"))", k)));
+  // Once per session: a guard on the folder the data were read in.
+  EXPECT_TRUE(contains(common, "afsmc_series_of ne GPVAL_PWD"));
+  // The series in each datablock fit gnuplot's 14 columns of `using`.
+  std::istringstream lines(common);
+  for (std::string line; std::getline(lines, line);) {
+    if (contains(line, "with table")) {
+      EXPECT_LE(std::count(line.begin(), line.end(), ':'), 13) << line;
+    }
+  }
+}
+
+TEST(FigureScripts, FinFiguresDrawTheLimitsAZoomAndTheCommandOnlyWhereItDiffers) {
+  const auto scripts = figure_scripts(all_columns(), options());
+  const std::string& common = text_of(scripts, "common");
+  EXPECT_TRUE(contains(common, "afsmc_fin_limit = 13.6")) << "the limit in degrees";
+  EXPECT_TRUE(contains(common, "differs(c, a) = abs(c - a) > 1e-4 ? deg(c) : NaN"));
+  for (const char* fin : {"stern_planes", "rudders"}) {
+    SCOPED_TRACE(fin);
+    const std::string& s = text_of(scripts, fin);
+    EXPECT_TRUE(contains(s, "afsmc_fin_limit with lines ls 4"));
+    EXPECT_TRUE(contains(s, "-afsmc_fin_limit with lines ls 4"));
+    EXPECT_TRUE(contains(s, "limit ±%.4g°"));
+    EXPECT_TRUE(contains(s, "set multiplot"));
+    EXPECT_TRUE(contains(s, "zoom: "));
+    EXPECT_TRUE(contains(s, "(drawn where it differs)"));
+  }
+  EXPECT_TRUE(contains(text_of(scripts, "stern_planes"), "afsmc_zoom_delta_s_from"));
+  EXPECT_TRUE(contains(text_of(scripts, "rudders"), "afsmc_zoom_delta_r_from"));
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "afsmc_fin_limit with lines ls 4"));
+  // Without a limit: none drawn.
+  FigureOptions no_limit = options();
+  no_limit.fin_limit_rad = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(contains(text_of(figure_scripts(all_columns(), no_limit), "common"),
+                       "afsmc_fin_limit = NaN"));
+}
+
+TEST(FigureScripts, LegendsAndTitlesAreWordsAndSymbolsNotColumnNames) {
+  const auto scripts = figure_scripts(all_columns(), options());
+  for (const auto& s : scripts) {
+    if (!s.figure) continue;
+    const auto titles = literal_titles(s.text);
+    EXPECT_FALSE(titles.empty()) << s.name;
+    for (const std::string& t : titles) {
+      SCOPED_TRACE(s.name + ": " + t);
+      for (const char* raw : {"kappa", "b_pitch", "b_yaw", "delta_", "_cmd", "psi", "z_ref",
+                              "s_pitch", "s_yaw", "current_", "theta", "phi"})
+        EXPECT_FALSE(contains(t, raw)) << raw;
+    }
+  }
+  const auto all_titles = [&](const std::string& name) {
+    return fmt::format("{}", fmt::join(literal_titles(text_of(scripts, name)), "|"));
+  };
+  EXPECT_TRUE(contains(all_titles("adaptive_gains"), "κ̂ pitch"));
+  EXPECT_TRUE(contains(all_titles("singletons_pitch"), "b̂_{1}"));
+  EXPECT_TRUE(contains(all_titles("singletons_pitch"), fmt::format("b̂_{{{}}}", kRules)));
+  EXPECT_TRUE(contains(all_titles("singletons_pitch"), "B̂"));
+  EXPECT_TRUE(contains(all_titles("stern_planes"), "δ_s"));
+  EXPECT_TRUE(contains(all_titles("rudders"), "δ_r"));
+  EXPECT_TRUE(contains(all_titles("heading"), "ψ"));
+  EXPECT_TRUE(contains(text_of(scripts, "adaptive_gains"), "set ylabel 'switching gain κ̂ [rad]'"));
+}
+
+TEST(FigureScripts, TitlesCarryTheReferenceOfTheScenarioFlown) {
+  const auto read = afsmc::io::read_scenario(
+      "", "(test)", {"name=dive", "depth.reference_m=25", "heading.reference_deg=-45"});
+  const FigureOptions o = afsmc::io::figure_options(read.scenario);
+  EXPECT_EQ(o.title, "dive");
+  EXPECT_EQ(o.depth_reference, "25 m");
+  EXPECT_EQ(o.heading_reference, "-45°");
+  EXPECT_NEAR(o.fin_limit_rad, read.scenario.remus().vehicle.fin_limit_deg * kPi / 180, 1e-12);
+  const auto scripts = figure_scripts(all_columns(), o);
+  EXPECT_TRUE(contains(text_of(scripts, "depth"), "set title 'dive: depth z, reference 25 m'"));
+  EXPECT_TRUE(contains(text_of(scripts, "heading"), "reference -45°"));
+  EXPECT_FALSE(contains(text_of(scripts, "depth"), "10 m"));
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "reference 25 m"));
+
+  using afsmc::ReferenceConfig;
+  using afsmc::ReferenceKind;
+  ReferenceConfig step;
+  step.kind = ReferenceKind::step;
+  step.initial = 10;
+  step.final = 25;
+  step.time_s = 20;
+  EXPECT_EQ(afsmc::io::describe_reference(step, afsmc::remus::kDepthUnits),
+            "step 10 → 25 m at t = 20 s");
+  ReferenceConfig schedule;
+  schedule.kind = ReferenceKind::schedule;
+  schedule.points = {{20, 30}, {200, -45}};
+  EXPECT_EQ(afsmc::io::describe_reference(schedule, afsmc::remus::kHeadingUnits),
+            "schedule 0 → 30 → -45°");
+}
+
+TEST(FigureScripts, MissingColumnsDropTheirCurvesAndEmptyFigures) {
+  const auto columns = without(all_columns(), {"s_pitch", "s_yaw", "z_ref", "b_yaw_*", "kappa_*"});
+  const auto scripts = figure_scripts(columns, options());
+  const auto n = figure_names(scripts);
+  for (const char* gone : {"sliding", "singletons_yaw", "adaptive_gains"})
+    EXPECT_EQ(std::count(n.begin(), n.end(), gone), 0) << gone;
+  EXPECT_EQ(n.size(), kAllFigures.size() - 3);
+  EXPECT_FALSE(contains(text_of(scripts, "common"), "z_ref"));
+  EXPECT_FALSE(contains(text_of(scripts, "depth"), "reference z_d"));
+  // Without κ̂ the summary's sixth panel is the attitude.
+  EXPECT_TRUE(contains(text_of(scripts, "summary"), "attitude"));
+  EXPECT_FALSE(contains(text_of(scripts, "summary"), "κ̂"));
+  // Without the time column only the paths in space can be drawn.
+  EXPECT_EQ(figure_names(figure_scripts(without(all_columns(), {"t"}), options())),
+            (std::vector<std::string>{"plan_view", "trajectory_3d"}));
+  EXPECT_TRUE(figure_scripts({"t", "u", "v"}, options()).empty());
 }
 
 TEST(FigureScripts, SingletonsAreOrderedByIndexAndOddNamesIgnored) {
-  std::vector<std::string> columns{"t",        "b_pitch_10", "b_pitch_2",
-                                   "b_pitch_", "b_pitch_x1", "b_pitch_0"};
-  const auto scripts = figure_scripts(columns, "");
-  ASSERT_EQ(names(scripts), std::vector<std::string>{"singletons_pitch"});
-  const std::string& s = scripts[0].text;
+  const std::vector<std::string> columns{"t",        "b_pitch_10", "b_pitch_2",
+                                         "b_pitch_", "b_pitch_x1", "b_pitch_0"};
+  const auto scripts = figure_scripts(columns, options());
+  ASSERT_EQ(figure_names(scripts), std::vector<std::string>{"singletons_pitch"});
+  const std::string& s = text_of(scripts, "common");
   const auto at = [&](const char* c) { return s.find(fmt::format("(column(\"{}\"))", c)); };
   EXPECT_LT(at("b_pitch_0"), at("b_pitch_2"));
   EXPECT_LT(at("b_pitch_2"), at("b_pitch_10"));
   EXPECT_NE(at("b_pitch_10"), std::string::npos);
   EXPECT_FALSE(contains(s, "b_pitch_x1"));
   EXPECT_FALSE(contains(s, "\"b_pitch_\""));
-}
-
-TEST(FigureScripts, MissingColumnsDropTheirCurvesAndEmptyFigures) {
-  const auto columns = without(all_columns(), {"s_pitch", "s_yaw", "z_ref", "b_yaw_*"});
-  const auto scripts = figure_scripts(columns, "t");
-  const auto n = names(scripts);
-  EXPECT_EQ(std::count(n.begin(), n.end(), "sliding"), 0);
-  EXPECT_EQ(std::count(n.begin(), n.end(), "singletons_yaw"), 0);
-  EXPECT_EQ(n.size(), kAllFigures.size() - 2);
-  const std::string& depth = text_of(scripts, "depth");
-  EXPECT_TRUE(contains(depth, "column(\"z\")"));
-  EXPECT_FALSE(contains(depth, "z_ref"));
-  // Without the time column only the path in space can be drawn.
-  EXPECT_EQ(names(figure_scripts(without(all_columns(), {"t"}), "")),
-            std::vector<std::string>{"trajectory_3d"});
-  EXPECT_TRUE(figure_scripts({"t", "u", "v"}, "").empty());
+  EXPECT_TRUE(contains(text_of(scripts, "singletons_pitch"), "b̂_{11}"));  // rule index k + 1
 }
 
 TEST(FigureScripts, TitleQuotesAndLineBreaksAreMadeHarmless) {
-  const auto scripts = figure_scripts({"t", "z"}, "O'Brien's\nrun");
-  ASSERT_EQ(scripts.size(), 1U);
-  EXPECT_TRUE(contains(scripts[0].text, "set title 'O''Brien''s run: "));
-  EXPECT_FALSE(contains(scripts[0].text, "O'Brien"));
+  const auto scripts = figure_scripts({"t", "z"}, options("O'Brien's\nrun"));
+  EXPECT_TRUE(contains(text_of(scripts, "depth"), "set title 'O''Brien''s run: "));
+  EXPECT_FALSE(contains(text_of(scripts, "depth"), "O'Brien"));
 }
+
+TEST(Overlays, OnePanelPerControllerEachWithTheReferenceAndTheSameAxes) {
+  const fs::path dir = temp_dir("overlay_scripts");
+  std::vector<afsmc::io::ComparisonEntry> entries;
+  for (const char* c : {"afsmc", "smc", "pid"}) {
+    afsmc::io::ComparisonEntry e;
+    e.controller = c;
+    e.run_dir = dir / c;
+    e.status = "finished";
+    entries.push_back(e);
+  }
+  FigureOptions o = options();
+  o.depth_reference = "25 m";
+  const auto scripts = afsmc::io::overlay_scripts(dir / "figures", "cmp", entries, o);
+  EXPECT_EQ(figure_names(scripts),
+            (std::vector<std::string>{"depth", "heading", "stern_planes", "rudders"}));
+  const std::string& common = text_of(scripts, "common");
+  for (const char* c : {"afsmc", "smc", "pid"})
+    EXPECT_TRUE(contains(common, fmt::format("'../{}/trajectory.csv'", c))) << c;
+  const std::string& depth = text_of(scripts, "depth");
+  for (const char* c : {"afsmc", "smc", "pid"})
+    EXPECT_TRUE(contains(depth, fmt::format("set label 1 '{}' noenhanced", c))) << c;
+  const auto count = [](const std::string& s, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(count(depth, "title 'reference'"), 3U) << "the reference in every panel";
+  EXPECT_TRUE(contains(depth, "set yrange [afsmc_hi:afsmc_lo]")) << "one y range, depth down";
+  EXPECT_TRUE(contains(depth, "reference 25 m"));
+  EXPECT_EQ(count(text_of(scripts, "stern_planes"), "-afsmc_fin_limit with lines ls 4"), 3U);
+  EXPECT_TRUE(contains(common, "afsmc_fin_limit = 13.6"));
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rendering, with a fake gnuplot: processes, failures and the timeout.
+
+TEST(FigureRendering, ARunsFiguresComeFromOneGnuplotProcess) {
+  const fs::path dir = make_run_dir("one_process", all_columns(), 20);
+  const EnvGuard path("PATH", fake_gnuplot(dir, "make_all").c_str());
+  const FigureReport report = write_run_figures(dir, all_columns(), options());
+  EXPECT_EQ(lines_of(dir / "calls.log"), 1) << "one gnuplot for every figure of the run";
+  EXPECT_TRUE(report.failed.empty()) << report.message;
+  EXPECT_EQ(report.made, kAllFigures);
+  EXPECT_EQ(report.images.size(), 2 * kAllFigures.size());
+  EXPECT_TRUE(fs::is_regular_file(dir / "figures" / "figures.gp"));
+  const std::string driver = slurp(dir / "figures" / "figures.gp");
+  for (const auto& name : kAllFigures)
+    EXPECT_TRUE(contains(driver, fmt::format("load '{}.gp'", name))) << name;
+  fs::remove_all(dir);
+}
+
+TEST(FigureRendering, SeveralFoldersRenderConcurrentlyOneProcessEach) {
+  const fs::path dir = temp_dir("concurrent");
+  const EnvGuard path("PATH", fake_gnuplot(dir, "/bin/sleep 0.5; make_all").c_str());
+  FigureRenderer renderer({.timeout_s = 20, .processes = 2});
+  for (int i = 0; i < 4; ++i)
+    renderer.add({dir / fmt::format("f{}", i),
+                  {{"a", "# a\n"}, {"b", "# b\n"}},
+                  dir / fmt::format("shown{}", i)});
+  const auto start = std::chrono::steady_clock::now();
+  const auto reports = renderer.wait();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(reports.size(), 4U);
+  EXPECT_EQ(lines_of(dir / "calls.log"), 4);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(reports[i].made, (std::vector<std::string>{"a", "b"})) << reports[i].message;
+    EXPECT_TRUE(contains(reports[i].message, (dir / fmt::format("shown{}", i)).string()))
+        << "messages name the folder as shown";
+  }
+  EXPECT_LT(seconds, 1.9) << "two at a time: about 2 × 0.5 s, not 4 × 0.5 s";
+  EXPECT_TRUE(contains(afsmc::io::figure_summary(reports, seconds), "8 of 8 figures"));
+  fs::remove_all(dir);
+}
+
+TEST(FigureRendering, AHungGnuplotIsKilledAfterTheTimeoutAndLeavesNoImage) {
+  const fs::path dir = make_run_dir("timeout", all_columns(), 20);
+  const EnvGuard path("PATH", fake_gnuplot(dir, "ONE_THEN_HANG=1 make_all").c_str());
+  fs::create_directories(dir / "figures");
+  std::ofstream(dir / "figures" / "heading.png") << "stale image of an earlier run";
+  const auto start = std::chrono::steady_clock::now();
+  RenderOptions render;
+  render.timeout_s = 1.0;
+  const FigureReport report = write_run_figures(dir, all_columns(), options(), render);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_GE(seconds, 0.9);
+  EXPECT_TRUE(report.timed_out);
+  EXPECT_EQ(report.made, std::vector<std::string>{"depth"}) << "made before it hung";
+  EXPECT_EQ(report.failed.size(), kAllFigures.size() - 1);
+  EXPECT_TRUE(fs::exists(dir / "figures" / "depth.png"));
+  for (std::size_t i = 1; i < kAllFigures.size(); ++i) {
+    EXPECT_FALSE(fs::exists(dir / "figures" / (kAllFigures[i] + ".png"))) << kAllFigures[i];
+    EXPECT_FALSE(fs::exists(dir / "figures" / (kAllFigures[i] + ".svg"))) << kAllFigures[i];
+  }
+  EXPECT_TRUE(contains(report.message, "timed out after 1 s")) << report.message;
+  // The default timeout comes from the environment.
+  {
+    const EnvGuard timeout("AFSMC_GNUPLOT_TIMEOUT_S", "2.5");
+    EXPECT_EQ(FigureRenderer().timeout_s(), 2.5);
+  }
+  {
+    const EnvGuard timeout("AFSMC_GNUPLOT_TIMEOUT_S", "junk");
+    EXPECT_EQ(FigureRenderer().timeout_s(), 60.0);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(FigureRendering, AGnuplotThatDiesReportsEveryFigureFailed) {
+  const fs::path dir = make_run_dir("dies", all_columns(), 20);
+  const EnvGuard path("PATH", fake_gnuplot(dir, "echo 'segmentation fault' >&2; exit 139").c_str());
+  const FigureReport report = write_run_figures(dir, all_columns(), options());
+  EXPECT_TRUE(report.made.empty()) << report.message;
+  EXPECT_EQ(report.failed, kAllFigures);
+  EXPECT_TRUE(contains(report.message, "exit status 139")) << report.message;
+  EXPECT_TRUE(contains(report.message, "segmentation fault")) << report.message;
+  fs::remove_all(dir);
+}
+
+TEST(FigureRendering, WithoutGnuplotWritesScriptsAndSaysHowToGetFigures) {
+  const fs::path dir = make_run_dir("nognuplot", all_columns(), 20);
+  FigureReport report;
+  {
+    const EnvGuard path("PATH", "");
+    report = write_run_figures(dir, all_columns(), options());
+  }
+  EXPECT_FALSE(report.gnuplot_found);
+  EXPECT_EQ(report.scripts.size(), kAllFigures.size() + 2);  // + common.gp, figures.gp
+  EXPECT_TRUE(report.images.empty());
+  for (const auto& name : kAllFigures) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "figures" / (name + ".gp"))) << name;
+    EXPECT_FALSE(fs::exists(dir / "figures" / (name + ".png"))) << name;
+  }
+  EXPECT_TRUE(contains(report.message, "apt-get install gnuplot-nox")) << report.message;
+  EXPECT_TRUE(contains(report.message, "gnuplot figures.gp")) << report.message;
+  EXPECT_TRUE(contains(report.message, "cd " + (dir / "figures").string())) << report.message;
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// With the real gnuplot.
 
 TEST(WriteRunFigures, MakesEveryFigureAsPngAndSvg) {
   const fs::path dir = make_run_dir("all", all_columns());
-  const FigureReport report = write_run_figures(dir, all_columns(), "REMUS 100 'paper' run");
+  const FigureReport report = write_run_figures(dir, all_columns(), options("REMUS 'paper' run"));
   ASSERT_TRUE(report.gnuplot_found) << "gnuplot (gnuplot-nox) is a dependency, docs/design.md §6";
   EXPECT_TRUE(report.failed.empty()) << report.message;
-  EXPECT_EQ(report.scripts.size(), kAllFigures.size());
+  EXPECT_EQ(report.made, kAllFigures);
   EXPECT_EQ(report.images.size(), 2 * kAllFigures.size());
   EXPECT_TRUE(contains(report.message, fmt::format("made {0} of {0}", kAllFigures.size())))
       << report.message;
@@ -238,8 +557,7 @@ TEST(WriteRunFigures, MakesEveryFigureAsPngAndSvg) {
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     const std::string svg = slurp(figures / (name + ".svg"));
     EXPECT_TRUE(contains(svg, "<svg"));
-    EXPECT_TRUE(std::find(report.images.begin(), report.images.end(), figures / (name + ".png")) !=
-                report.images.end());
+    EXPECT_TRUE(contains(svg, "</svg>"));
   }
   // No temporaries of the atomic writes are left beside the scripts.
   for (const auto& e : fs::directory_iterator(dir / "figures"))
@@ -247,63 +565,133 @@ TEST(WriteRunFigures, MakesEveryFigureAsPngAndSvg) {
   fs::remove_all(dir);
 }
 
+//! Runs gnuplot in `dir` on `commands`; its standard output.
+std::string gnuplot_output(const fs::path& dir, const std::string& commands) {
+  std::ofstream(dir / "probe.gp") << commands;
+  const fs::path out = dir / "probe.out";
+  const std::string cmd =
+      fmt::format("cd '{}' && gnuplot probe.gp > '{}' 2>&1", dir.string(), out.string());
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(out);
+  return slurp(out);
+}
+
+TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedWhereTheFinIsBusiest) {
+  const fs::path dir = make_run_dir("series", all_columns());
+  const FigureReport report = write_run_figures(dir, all_columns(), options());
+  ASSERT_TRUE(report.failed.empty()) << report.message;
+  const std::string common = slurp(dir / "figures" / "common.gp");
+  // Where common.gp put ψ, ψ_d, δ_r and its command (block and column).
+  const auto where = [&](const std::string& what) {
+    const std::size_t at = common.find(what);
+    EXPECT_NE(at, std::string::npos) << what;
+    const std::size_t line = common.rfind("# $series", at);
+    const int block = std::stoi(common.substr(line + 9));
+    const std::size_t semi = common.rfind("; ", at);
+    const int column = std::stoi(common.substr(semi + 2));
+    return std::pair{block, column};
+  };
+  const auto [psi_block, psi] = where("heading ψ, unwrapped");
+  const auto [ref_block, psi_ref] = where("reference ψ_d");
+  const auto [dr_block, dr_cmd] = where("delta_r_cmd where");
+  const std::string out = gnuplot_output(
+      dir / "figures",
+      fmt::format("load 'common.gp'\nset print '-'\n"
+                  "stats $series{0} using {1} nooutput\nprint 'psi ', STATS_min, ' ', STATS_max\n"
+                  "array d[1]\nd[1] = 0\np = NaN\n"
+                  "stats $series{0} using (d[1] = p == p && abs(${1} - p) > d[1] ? abs(${1} - p) "
+                  ": d[1], p = ${1}, 0) nooutput\nprint 'jump ', d[1]\n"
+                  "stats $series{2} using {3} nooutput\nprint 'ref ', STATS_min, ' ', STATS_max\n"
+                  "stats $series{4} using {5} nooutput\nprint 'cmd ', STATS_records, ' ', "
+                  "STATS_invalid\n"
+                  "print 'zoom ', afsmc_zoom_delta_s_from, ' ', afsmc_zoom_delta_s_to\n",
+                  psi_block, psi, ref_block, psi_ref, dr_block, dr_cmd));
+  std::istringstream in(out);
+  std::map<std::string, std::vector<double>> got;
+  for (std::string key; in >> key;) {
+    std::string line;
+    std::getline(in, line);
+    std::istringstream values(line);
+    for (double v; values >> v;)
+      got[key].push_back(v);
+  }
+  ASSERT_EQ(got["psi"].size(), 2U) << out;
+  EXPECT_NEAR(got["psi"][1], 170.0 + 20.0 * (1 - std::exp(-149.5 / 15.0)), 0.01)
+      << "the heading continues past 180° instead of jumping to -180°";
+  EXPECT_LT(got["jump"].at(0), 10.0) << "no jump of 360° left";
+  EXPECT_NEAR(got["ref"].at(0), 190.0, 1e-3) << "ψ_d at its angle nearest ψ";
+  EXPECT_NEAR(got["ref"].at(1), 190.0, 1e-3);
+  // δ_r differs from its command before t = 10 s only (20 of 300 rows).
+  EXPECT_EQ(got["cmd"].at(0), 20.0) << out;
+  EXPECT_EQ(got["cmd"].at(1), 280.0) << out;
+  // δ_s chatters at the limit between 60 and 65 s: the zoomed window holds that stretch.
+  ASSERT_EQ(got["zoom"].size(), 2U) << out;
+  EXPECT_NEAR(got["zoom"][1] - got["zoom"][0], 5.0, 1e-9);
+  EXPECT_GE(got["zoom"][0], 55.0) << out;
+  EXPECT_LE(got["zoom"][1], 70.0) << out;
+  fs::remove_all(dir);
+}
+
 TEST(WriteRunFigures, FigureWhoseColumnsAreMissingIsSkipped) {
   const auto columns = without(all_columns(), {"s_pitch", "s_yaw", "b_yaw_*"});
   const fs::path dir = make_run_dir("missing", columns);
-  const FigureReport report = write_run_figures(dir, columns, "missing columns");
+  const FigureReport report = write_run_figures(dir, columns, options("missing columns"));
   EXPECT_TRUE(report.failed.empty()) << report.message;
   EXPECT_FALSE(fs::exists(dir / "figures" / "sliding.gp"));
   EXPECT_FALSE(fs::exists(dir / "figures" / "sliding.png"));
   EXPECT_FALSE(fs::exists(dir / "figures" / "singletons_yaw.gp"));
   EXPECT_TRUE(fs::exists(dir / "figures" / "singletons_pitch.png"));
   EXPECT_TRUE(fs::exists(dir / "figures" / "depth.svg"));
-  EXPECT_EQ(report.scripts.size(), kAllFigures.size() - 2);
+  EXPECT_EQ(report.made.size(), kAllFigures.size() - 2);
   fs::remove_all(dir);
 }
 
-TEST(WriteRunFigures, WithoutGnuplotWritesScriptsAndSaysHowToGetFigures) {
-  const fs::path dir = make_run_dir("nognuplot", all_columns(), 20);
-  FigureReport report;
-  {
-    const PathGuard guard("");
-    report = write_run_figures(dir, all_columns(), "no gnuplot");
-  }
-  EXPECT_FALSE(report.gnuplot_found);
-  EXPECT_EQ(report.scripts.size(), kAllFigures.size());
-  EXPECT_TRUE(report.images.empty());
-  for (const auto& name : kAllFigures) {
-    EXPECT_TRUE(fs::is_regular_file(dir / "figures" / (name + ".gp"))) << name;
-    EXPECT_FALSE(fs::exists(dir / "figures" / (name + ".png"))) << name;
-  }
-  EXPECT_TRUE(contains(report.message, "apt-get install gnuplot-nox")) << report.message;
-  EXPECT_TRUE(contains(report.message, "gnuplot *.gp")) << report.message;
-  EXPECT_TRUE(contains(report.message, "cd " + (dir / "figures").string())) << report.message;
+TEST(RenderFigureScripts, AFailingFigureIsReportedLeavesNoImageAndTheNextIsStillMade) {
+  const fs::path dir = temp_dir("failure");
+  std::ofstream(dir / "b.png") << "stale image of an earlier run";
+  const auto figure = [](const std::string& name, const std::string& plot) {
+    return FigureScript{name, fmt::format("set terminal pngcairo\nset output '{0}.png'\n{1}\n"
+                                          "set terminal svg\nset output '{0}.svg'\n{1}\n"
+                                          "set output\n",
+                                          name, plot)};
+  };
+  const FigureReport report = afsmc::io::render_figure_scripts(
+      dir, {figure("a", "plot x"), figure("b", "plot no_such_function(x)"), figure("c", "plot x")});
+  ASSERT_TRUE(report.gnuplot_found);
+  EXPECT_EQ(report.made, (std::vector<std::string>{"a", "c"})) << report.message;
+  EXPECT_EQ(report.failed, std::vector<std::string>{"b"});
+  EXPECT_FALSE(fs::exists(dir / "b.png"));
+  EXPECT_FALSE(fs::exists(dir / "b.svg"));
+  EXPECT_TRUE(fs::exists(dir / "c.svg"));
+  EXPECT_TRUE(contains(report.message, "made 2 of 3")) << report.message;
+  EXPECT_TRUE(contains(report.message, "b.gp: ")) << report.message;
+  EXPECT_TRUE(contains(report.message, "no_such_function")) << report.message;
   fs::remove_all(dir);
 }
 
-TEST(WriteRunFigures, GnuplotFailureIsReportedAndLeavesNoImage) {
+TEST(WriteRunFigures, ColumnsTheCsvLacksFailTheFiguresAndLeaveNoImage) {
   // The caller claims columns z and z_ref that trajectory.csv does not have.
-  const fs::path dir = make_run_dir("failure", {"t", "phi", "theta"}, 50);
+  const fs::path dir = make_run_dir("bad_columns", {"t", "phi", "theta"}, 50);
   fs::create_directories(dir / "figures");
   std::ofstream(dir / "figures" / "depth.png") << "stale image of an earlier run";
-  const FigureReport report = write_run_figures(dir, {"t", "z", "z_ref", "phi", "theta"}, "bad");
+  const FigureReport report =
+      write_run_figures(dir, {"t", "z", "z_ref", "phi", "theta"}, options("bad"));
   ASSERT_TRUE(report.gnuplot_found);
-  EXPECT_EQ(report.failed, std::vector<std::string>{"depth"});
+  // The figures that need z fail and leave no image; the attitude, whose columns exist, is made.
+  EXPECT_EQ(report.made, std::vector<std::string>{"attitude"}) << report.message;
+  EXPECT_EQ(report.failed, (std::vector<std::string>{"depth", "summary"})) << report.message;
   EXPECT_FALSE(fs::exists(dir / "figures" / "depth.png"));
   EXPECT_FALSE(fs::exists(dir / "figures" / "depth.svg"));
+  EXPECT_FALSE(fs::exists(dir / "figures" / "summary.png"));
   EXPECT_TRUE(fs::exists(dir / "figures" / "attitude.png"));
   EXPECT_TRUE(contains(report.message, "depth.gp")) << report.message;
-  EXPECT_TRUE(contains(report.message, "made 1 of 2")) << report.message;
   EXPECT_TRUE(contains(report.message, "no column with header \"z\"")) << report.message;
   fs::remove_all(dir);
 }
 
 TEST(WriteRunFigures, MissingTrajectoryThrowsNamingIt) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("afsmc_figures_none_{}", ::getpid());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = temp_dir("none");
   try {
-    (void)write_run_figures(dir, all_columns(), "");
+    (void)write_run_figures(dir, all_columns(), options());
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_TRUE(contains(e.what(), (dir / "trajectory.csv").string())) << e.what();

@@ -1,53 +1,150 @@
 #pragma once
 
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstddef>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "afsmc/scenario.hpp"
+
 namespace afsmc::io {
 
-//! One figure's gnuplot script, meant to be run from `RUN_DIR/figures/`: it reads
-//! `../trajectory.csv` (comma-separated, header row of column names, SI units and radians) by
-//! column name, shows angles in degrees, and writes `NAME.png` (pngcairo, 1000×600) and
-//! `NAME.svg` (svg, 1000×600).
+//! One file of a figure folder: a figure's gnuplot script NAME.gp, which writes NAME.png
+//! (pngcairo) and NAME.svg, or (figure = false) a file the figures load, e.g. common.gp (their
+//! look and data). Scripts are run from their folder.
 struct FigureScript {
-  std::string name;  //!< file stem, e.g. "depth" (script NAME.gp, images NAME.png/.svg)
-  std::string text;  //!< the script
+  std::string name;    //!< file stem, e.g. "depth" (script NAME.gp, images NAME.png/.svg)
+  std::string text;    //!< the script
+  bool figure = true;  //!< false: loaded by the figures, makes no image
 };
 
-//! The scripts of the figures that the trajectory's columns allow, in a fixed order: depth,
-//! heading, stern_planes, rudders, trajectory_3d, current, sliding, adaptive_gains,
-//! singletons_pitch, singletons_yaw, attitude. A curve whose columns are missing is left out; a
-//! figure with no curve left (or without the time column "t") is skipped. `title` heads every
-//! figure (e.g. the scenario's name); quotes and line breaks in it are made harmless.
-[[nodiscard]] std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns,
-                                                       std::string_view title);
+//! What the run figures say beyond the trajectory's columns: all of it from the scenario flown
+//! (figure_options), so that a figure never cites a value the run did not use.
+struct FigureOptions {
+  std::string title;  //!< heads every figure, e.g. the scenario's name
+  //! The fins' amplitude limit [rad]: drawn at ±limit on the fin figures (+inf or NaN: none).
+  double fin_limit_rad = std::numeric_limits<double>::infinity();
+  std::string depth_reference;    //!< e.g. "10 m", "step 10 → 25 m at t = 20 s"; empty: unsaid
+  std::string heading_reference;  //!< e.g. "30°"
+  double zoom_s = 5.0;            //!< length of the fin figures' zoomed window [s]
+};
 
-//! What write_run_figures did.
+//! The options of a run of `scenario`: its name, its fin limit and its two references, in words.
+[[nodiscard]] FigureOptions figure_options(const Scenario& scenario);
+
+//! A reference as a title states it, in the channel's units: "10 m", "step 0 → 30° at t = 20 s",
+//! "schedule 0 → 10 → 25 → 15 m", "ramp from 0 m at 0.5 m/s from t = 10 s, to 20 m", …
+[[nodiscard]] std::string describe_reference(const ReferenceConfig& reference,
+                                             const ReferenceUnits& units);
+
+//! The figure folder of a run, meant for `RUN_DIR/figures/`: common.gp (the look, and the series
+//! the figures plot, read once per gnuplot session from `../trajectory.csv` by column name into
+//! datablocks, angles in degrees, the heading unwrapped) and one script per figure the columns
+//! allow, in this order: depth, heading, stern_planes, rudders (the whole run above a zoomed
+//! window of options.zoom_s where the fin varies most; the ±limit lines; the command drawn only
+//! where it differs from the actual), plan_view (north–east, equal scales), trajectory_3d,
+//! current, sliding, adaptive_gains (κ̂), singletons_pitch, singletons_yaw (b̂_k), attitude, and
+//! summary (2×3 panels: depth, heading, stern planes, rudders, sliding variables, κ̂ or the
+//! attitude). A curve whose columns are missing is left out; a figure with no curve left (or
+//! without the time column "t", except the paths) is skipped; no figure at all: empty.
+[[nodiscard]] std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns,
+                                                       const FigureOptions& options);
+
+//! What one gnuplot process made of a figure folder.
 struct FigureReport {
-  std::vector<std::filesystem::path> scripts;  //!< scripts written, RUN_DIR/figures/NAME.gp
+  std::vector<std::filesystem::path> scripts;  //!< files written, DIR/NAME.gp and DIR/figures.gp
   std::vector<std::filesystem::path> images;   //!< images made, NAME.png and NAME.svg
+  std::vector<std::string> made;               //!< figures made, in order
   std::vector<std::string> failed;             //!< figures gnuplot could not make
   bool gnuplot_found = false;                  //!< whether gnuplot was found on PATH
+  bool timed_out = false;                      //!< gnuplot was killed after the timeout
+  double seconds = 0;                          //!< wall time of its gnuplot process [s]
   std::string message;  //!< one-paragraph summary for the user (failures with gnuplot's output,
                         //!< or how to get the figures when gnuplot is missing)
 };
 
-//! Writes figure_scripts(columns, title) into `run_dir/figures/` (created if needed; each file
-//! written atomically) and, when an executable `gnuplot` is found on PATH (empty PATH entries
-//! are not searched), runs each one there as `gnuplot NAME.gp` in a child process (fork/exec,
-//! no shell; output captured). A figure counts as made when gnuplot exits with status 0 and both
-//! images exist and are non-empty; images of a failed figure are removed, so none is left that
-//! looks complete. `columns` is the header of `run_dir/trajectory.csv`.
-//! Throws std::runtime_error when `run_dir/trajectory.csv` does not exist, or a file cannot be
-//! written; gnuplot's failures are reported, not thrown.
-FigureReport write_run_figures(const std::filesystem::path& run_dir,
-                               const std::vector<std::string>& columns, std::string_view title);
+//! A figure folder to render: its files, in the order the figures are drawn.
+struct FigureSet {
+  std::filesystem::path dir;          //!< where the files go and gnuplot runs (created if needed)
+  std::vector<FigureScript> scripts;  //!< written as DIR/NAME.gp
+  std::filesystem::path shown = {};   //!< how messages name DIR (e.g. where it will be); empty: DIR
+};
 
-//! Writes `scripts` into `dir` (created if needed) and runs gnuplot on each, as
-//! write_run_figures does; for figures whose data lie elsewhere (e.g. comparison overlays).
+//! How figures are rendered.
+struct RenderOptions {
+  //! A gnuplot process still running after this long is killed and its figures not yet made
+  //! fail. Unset: $AFSMC_GNUPLOT_TIMEOUT_S if it is a positive number, else 60 s.
+  std::optional<double> timeout_s;
+  //! At most this many gnuplot processes at once; 0: the cores available.
+  unsigned processes = 0;
+};
+
+//! Renders figure folders, each by ONE gnuplot process (fed DIR/figures.gp on its standard
+//! input, so that an error in one figure does not stop the next; the data are read once), up to
+//! RenderOptions::processes at a time, while the caller goes on (e.g. flies the next run).
+//! gnuplot is found on PATH (empty entries are not searched) and run without a shell, in its own
+//! process group, stdin from figures.gp, output captured. A figure counts as made when gnuplot
+//! reports it drew it without error and both images exist and are non-empty; the images of a
+//! failed figure are removed (and those of the folder's figures before gnuplot starts), so that
+//! none is left that looks complete. Not thread-safe: one thread adds and waits.
+class FigureRenderer {
+ public:
+  explicit FigureRenderer(RenderOptions options = {});
+  FigureRenderer(const FigureRenderer&) = delete;
+  FigureRenderer& operator=(const FigureRenderer&) = delete;
+  //! Kills (SIGKILL, the whole process group) and reaps the processes still running, and
+  //! removes their unfinished images.
+  ~FigureRenderer();
+
+  //! Writes the set's files now (each atomically, plus DIR/figures.gp that draws every figure in
+  //! order; throws std::runtime_error when one cannot be written) and starts its gnuplot as soon
+  //! as a process slot is free. Returns its index in wait()'s reports.
+  std::size_t add(FigureSet set);
+  //! Waits for every set added; their reports, in the order added. The renderer is empty after.
+  std::vector<FigureReport> wait();
+  //! The timeout in force [s].
+  [[nodiscard]] double timeout_s() const noexcept { return timeout_s_; }
+
+ private:
+  struct Job;
+  void start_ready();
+  bool reap(bool block);
+  void finish(Job& job, int status, bool timed_out);
+
+  double timeout_s_;
+  unsigned processes_;
+  std::optional<std::filesystem::path> gnuplot_;
+  std::vector<Job*> jobs_;
+};
+
+//! One line for the user about a batch of reports: "56 of 56 figures of 4 folders in 2.1 s",
+//! then every failure's message on its own line.
+[[nodiscard]] std::string figure_summary(const std::vector<FigureReport>& reports, double seconds);
+
+//! Writes figure_scripts(columns, options) into `run_dir/figures/` and renders them (one gnuplot
+//! process, see FigureRenderer); `columns` is the header of `run_dir/trajectory.csv`. Throws
+//! std::runtime_error when `run_dir/trajectory.csv` does not exist, or a file cannot be written;
+//! gnuplot's failures are reported, not thrown.
+FigureReport write_run_figures(const std::filesystem::path& run_dir,
+                               const std::vector<std::string>& columns,
+                               const FigureOptions& options, RenderOptions render = {});
+
+//! The FigureSet of a run's figures (write_run_figures without the rendering), for a renderer
+//! that draws several runs at once. Throws as write_run_figures does.
+[[nodiscard]] FigureSet run_figure_set(const std::filesystem::path& run_dir,
+                                       const std::vector<std::string>& columns,
+                                       const FigureOptions& options);
+
+//! Writes `scripts` into `dir` and renders them with one gnuplot process, as write_run_figures
+//! does; for figures whose data lie elsewhere (comparison overlays, campaigns).
 FigureReport render_figure_scripts(const std::filesystem::path& dir,
-                                   const std::vector<FigureScript>& scripts);
+                                   const std::vector<FigureScript>& scripts,
+                                   RenderOptions render = {});
 
 }  // namespace afsmc::io
