@@ -21,6 +21,7 @@ add_subdirectory(plant)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # The installed core, consumed by an outside project through find_package(afsmc).
 # A sanitizer build installs sanitized static libraries: the consumer links with the same flags.

@@ -500,6 +500,9 @@ void check_ascii_outside_strings(std::string_view text, std::string_view source)
     if (c == '#') {
       while (i < text.size() && text[i] != '\n')
         advance(1);
+    } else if ((c == '"' || c == '\'') && i > 0 &&
+               std::string_view("\t\n\r =[{,.").find(text[i - 1]) == std::string_view::npos) {
+      advance(1);  // in a bare key or value a quote opens no string for toml++ ("a = 1'¡'")
     } else if (starts(R"(""")")) {
       advance(3);
       skip_string(R"(""")", true, true);
@@ -578,9 +581,9 @@ ReadScenario read_scenario(std::string_view text, std::string_view source,
                         static_cast<int>(at.begin.column), "(syntax)",
                         std::string(e.description()));
   } catch (const detail::TomlInternalError& e) {
-    throw ScenarioError(std::string(source), 0, 0, "(syntax)",
-                        fmt::format("not valid TOML (the parser's internal check failed: {})",
-                                    e.what()));
+    throw ScenarioError(
+        std::string(source), 0, 0, "(syntax)",
+        fmt::format("not valid TOML (the parser's internal check failed: {})", e.what()));
   }
   for (const auto& o : overrides)
     apply_override(root, o);
