@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "afsmc/math/angle.hpp"
 #include "afsmc/sim/background_sink.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
@@ -97,13 +98,18 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
   top.number("end_time_s", status.t);
   top.integer("seed", s.simulation.seed);
   const Acceptance a = evaluate_acceptance(run);
-  std::string acceptance = "{";
+  std::string acceptance = "{\n";
   {
-    JsonMembers j(acceptance, 0);
+    JsonMembers j(acceptance, 4);
     j.boolean("passed", a.passed() && status.code == sim::RunStatus::Code::finished);
     j.number("settle_s", a.settle_s);
     j.boolean("finite", a.finite);
-    for (const ChannelAcceptance& c : a.channels) {
+    for (std::size_t i = 0; i < a.channels.size(); ++i) {
+      const ChannelAcceptance& c = a.channels[i];
+      // The actuator in the unit metrics.json reports it in (degrees for radians).
+      const std::string unit = actuator_unit(run.channel(i));
+      const double actuator =
+          run.channel(i).actuator_unit == "rad" ? rad2deg(c.max_abs_actuator) : c.max_abs_actuator;
       j.begin_object(c.name);
       j.boolean("passed", c.passed);
       j.text("unit", c.unit);
@@ -111,11 +117,11 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
       j.number("held_from_s", c.held_from_s);
       j.number("final_error", c.final_error);
       j.number("max_settled_error", c.max_settled_error);
-      j.number("max_abs_actuator", c.max_abs_actuator);
+      j.number("max_abs_actuator_" + unit_in_name(unit), actuator);
       j.end_object();
     }
   }
-  top.member("acceptance", acceptance + "}");
+  top.member("acceptance", acceptance + "\n  }");
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
     std::string channel;
     channel_json(channel, run, c);

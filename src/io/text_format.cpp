@@ -84,9 +84,12 @@ std::string read_text_file(const std::string& path) {
     reject(fmt::format("the scenario file has {} bytes; at most {}", size, kMaxBytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) reject("cannot open the scenario file");
-  std::string text(static_cast<std::size_t>(kMaxBytes) + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read what is there, in chunks, never more than the cap + 1 (the file may grow meanwhile).
+  std::string text;
+  text.reserve(static_cast<std::size_t>(size));
+  char chunk[16384];
+  while (text.size() <= kMaxBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxBytes) reject("the scenario file grew beyond 1 MiB while it was read");
   return text;
 }

@@ -7,14 +7,14 @@
 
 namespace afsmc::io {
 
-//! A file written through one fixed buffer (256 KiB): memory does not grow with what is
+//! A file written through one fixed buffer (64 KiB): memory does not grow with what is
 //! written, and write() neither allocates nor throws. A write that fails (a full disk, a
 //! file-size limit) is remembered — what follows is dropped — and finish() throws naming the
 //! file and the error. The file is written in place: it belongs inside a staging folder
 //! (OutputFolder), which is published whole or not at all.
 class BufferedFile {
  public:
-  static constexpr std::size_t kBufferSize = std::size_t{256} << 10;
+  static constexpr std::size_t kBufferSize = std::size_t{64} << 10;
 
   //! Creates (or truncates) `file`; std::runtime_error naming it when it cannot be opened.
   explicit BufferedFile(std::filesystem::path file);
