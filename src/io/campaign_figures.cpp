@@ -258,11 +258,11 @@ std::vector<FigureScript> campaign_figure_scripts(const Campaign& campaign,
     }
     scripts.push_back({"envelope_depth",
                        envelope_script("envelope_depth", "depth z", "depth z [m] (positive down)",
-                                       "z", "", "set yrange [*:*] reverse\n", campaign.name(),
+                                       "z_m", "", "set yrange [*:*] reverse\n", campaign.name(),
                                        finished, o.depth_reference, z_ref)});
     scripts.push_back(
         {"envelope_heading",
-         envelope_script("envelope_heading", "heading ψ", "heading ψ [°]", "psi", "*180/pi", "",
+         envelope_script("envelope_heading", "heading ψ", "heading ψ [°]", "psi_deg", "", "",
                          campaign.name(), finished, o.heading_reference, psi_ref)});
   }
   return scripts;

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <system_error>
 
+#include "afsmc/math/angle.hpp"
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/buffered_file.hpp"
 #include "afsmc_io/campaign_figures.hpp"
@@ -220,14 +221,14 @@ std::string envelope_csv(const Campaign& campaign, const CampaignResults& result
   const std::size_t points = campaign.grid().t.size();
   const EnvelopeBands bz = e.bands(0), bpsi = e.bands(1);
   std::string out =
-      "t,z_min,z_p5,z_p50,z_p95,z_max,psi_min,psi_p5,psi_p50,psi_p95,psi_max,runs,"
-      "quantile_runs\n";
+      "t,z_m_min,z_m_p5,z_m_p50,z_m_p95,z_m_max,psi_deg_min,psi_deg_p5,psi_deg_p50,psi_deg_p95,"
+      "psi_deg_max,runs,quantile_runs\n";
   for (std::size_t j = 0; j < points; ++j) {
     append_number(out, campaign.grid().t[j]);
     for (const EnvelopeBands* b : {&bz, &bpsi})
       for (const std::vector<double>* v : {&b->min, &b->p5, &b->p50, &b->p95, &b->max}) {
         out += ',';
-        append_number(out, (*v)[j]);
+        append_number(out, b == &bpsi ? rad2deg((*v)[j]) : (*v)[j]);  // ψ in degrees
       }
     // Runs with a value at t (min and max are over them), and those the quantiles are over.
     fmt::format_to(std::back_inserter(out), ",{},{}\n", bz.count[j], bz.quantile_count[j]);

@@ -1,6 +1,12 @@
 #include "afsmc_io/metric_fields.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <numbers>
+
+#include "afsmc_io/text_format.hpp"
 
 namespace afsmc::io {
 
@@ -65,6 +71,32 @@ std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
   add("saturation_fraction", m.saturation_fraction, "",
       "fraction of the time with the actuator at its limit");
   return f;
+}
+
+std::string metric_fields_markdown(const std::vector<sim::ChannelSpec>& channels) {
+  std::vector<std::vector<MetricField>> fields;
+  for (const sim::ChannelSpec& c : channels)
+    fields.push_back(metric_fields(c, ChannelMetricsResult{}));
+  std::string md = "| metric |";
+  std::string rule = "|---|";
+  for (const sim::ChannelSpec& c : channels) {
+    md += fmt::format(" {} ({}) |", c.name, output_unit(c));
+    rule += "---|";
+  }
+  md += " unit | meaning |\n" + rule + "---|---|\n";
+  for (std::size_t k = 0; !fields.empty() && k < fields.front().size(); ++k) {
+    md += fmt::format("| {} |", fields.front()[k].base);
+    std::vector<std::string> units;
+    for (const auto& f : fields) {
+      md += fmt::format(" `{}` |", f[k].name);
+      if (!f[k].unit.empty() && std::find(units.begin(), units.end(), f[k].unit) == units.end())
+        units.push_back(f[k].unit);
+    }
+    md += fmt::format(" {} | {} |\n",
+                      units.empty() ? "—" : fmt::format("{}", fmt::join(units, " / ")),
+                      md_cell(fields.front()[k].meaning));
+  }
+  return md;
 }
 
 }  // namespace afsmc::io

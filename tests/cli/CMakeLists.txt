@@ -80,3 +80,7 @@ add_test(NAME cli.output_folder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/output_folder)
 set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)
+# docs/outputs.md lists every column and key the commands write.
+add_test(NAME cli.outputs_documented
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_documented.sh $<TARGET_FILE:afsmc>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outputs_documented)

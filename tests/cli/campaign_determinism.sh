@@ -35,7 +35,7 @@ for f in summary.json summary.md envelope.csv; do test -s "$work/t1/$f"; done
 grep -q '"runs": 12,' "$work/t1/summary.json"
 grep -q '"interrupted": false' "$work/t1/summary.json"
 grep -q '^| depth_iae_m_s | m·s | 12 |' "$work/t1/summary.md"
-test "$(head -1 "$work/t1/envelope.csv")" = "t,z_min,z_p5,z_p50,z_p95,z_max,psi_min,psi_p5,psi_p50,psi_p95,psi_max,runs,quantile_runs"
+test "$(head -1 "$work/t1/envelope.csv")" = "t,z_m_min,z_m_p5,z_m_p50,z_m_p95,z_m_max,psi_deg_min,psi_deg_p5,psi_deg_p50,psi_deg_p95,psi_deg_max,runs,quantile_runs"
 if command -v gnuplot > /dev/null; then
   for f in histograms_depth histograms_heading envelope_depth envelope_heading; do
     test -s "$work/t1/figures/$f.png"; test -s "$work/t1/figures/$f.svg"

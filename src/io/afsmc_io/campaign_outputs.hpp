@@ -44,7 +44,7 @@ struct CampaignExecution {
                                            const CampaignExecution& execution);
 
 //! envelope.csv: per instant of campaign.grid(): t, then for z [m] and psi [rad] the min, p5,
-//! p50, p95 and max over the finished runs (z_min, z_p5, …, psi_max), runs (how many runs
+//! p50, p95 and max over the finished runs (z_m_min, z_m_p5, …, psi_deg_max: depth in m, heading in degrees), runs (how many runs
 //! have a value there: min and max are over them) and quantile_runs (those the quantiles are
 //! over: the finished runs of index < EnvelopeAccumulator::kQuantileRuns). Empty string when no
 //! run finished.

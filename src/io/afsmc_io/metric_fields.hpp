@@ -31,4 +31,9 @@ struct MetricField {
 [[nodiscard]] std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
                                                      const ChannelMetricsResult& metrics);
 
+//! The reference table of the metrics of `channels` (docs/outputs.md): one row per metric, its
+//! name for each channel, its units and meaning — generated from metric_fields, so that the
+//! page cannot drift from what is written.
+[[nodiscard]] std::string metric_fields_markdown(const std::vector<sim::ChannelSpec>& channels);
+
 }  // namespace afsmc::io

@@ -1,0 +1,55 @@
+// docs/outputs.md documents what the program writes: its metrics table is generated from the
+// declarations (metric_fields) and must equal them; a drift fails here. To rewrite the table:
+//   AFSMC_UPDATE_DOCS=1 build/bin/io_tests --gtest_filter='OutputsDoc.*'
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "afsmc_io/metric_fields.hpp"
+#include "afsmc_io/scenario_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(OutputsDoc, MetricsTableIsTheProgramsOwn) {
+  const auto run =
+      afsmc::io::prepare_run(fs::path(AFSMC_SOURCE_DIR) / "scenarios/paper-nominal.toml", {});
+  std::vector<afsmc::sim::ChannelSpec> channels;
+  for (std::size_t c = 0; c < run->channel_count(); ++c)
+    channels.push_back(run->channel(c));
+  const std::string table = afsmc::io::metric_fields_markdown(channels);
+  ASSERT_NE(table.find("`iae_m_s`"), std::string::npos) << table;
+  ASSERT_NE(table.find("`iae_deg_s`"), std::string::npos) << table;
+
+  const fs::path page = fs::path(AFSMC_SOURCE_DIR) / "docs/outputs.md";
+  std::string doc = read(page);
+  const std::string begin = "<!-- metrics-reference:begin -->\n";
+  const std::string end = "<!-- metrics-reference:end -->";
+  const auto a = doc.find(begin), b = doc.find(end);
+  ASSERT_NE(a, std::string::npos) << page;
+  ASSERT_NE(b, std::string::npos) << page;
+  const std::string written = doc.substr(a + begin.size(), b - a - begin.size());
+  if (written != table && std::getenv("AFSMC_UPDATE_DOCS") != nullptr) {
+    doc.replace(a + begin.size(), b - a - begin.size(), table);
+    std::ofstream(page, std::ios::binary) << doc;
+    GTEST_SKIP() << "rewrote the metrics table of " << page;
+  }
+  EXPECT_EQ(written, table) << "docs/outputs.md's metrics table has drifted; rewrite it with "
+                               "AFSMC_UPDATE_DOCS=1 build/bin/io_tests "
+                               "--gtest_filter='OutputsDoc.*'";
+}
+
+}  // namespace
