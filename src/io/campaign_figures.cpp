@@ -17,34 +17,43 @@ namespace afsmc::io {
 
 namespace {
 
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
-
-//! How a histogram shows a metric: in words, in the unit shown, and the factor from the SI value
-//! of runs.csv to it (angles in degrees, rates in °/s, fractions in %).
+//! How a histogram shows a metric: in words and in the unit shown. The values of runs.csv are
+//! already in the unit of their name (angles in degrees); fractions are shown in %.
 struct Shown {
-  std::string label;  // "IAE"
+  std::string label;  // "IAE, ∫|e| dt"
   std::string unit;   // "°·s"
   double scale = 1.0;
 };
 
+//! A unit as a figure prints it: "deg" as "°".
+std::string printed_unit(std::string_view unit) {
+  std::string out;
+  for (std::size_t i = 0; i < unit.size();) {
+    if (unit.substr(i, 3) == "deg") {
+      out += "°";
+      i += 3;
+    } else {
+      out += unit[i++];
+    }
+  }
+  return out;
+}
+
 Shown shown(std::string_view name, std::string_view unit) {
-  const bool heading = name.starts_with("heading_") || name.starts_with("final_heading");
   std::string_view base = name;
   for (const std::string_view prefix : {"depth_", "heading_"})
     if (base.starts_with(prefix)) base.remove_prefix(prefix.size());
-  if (base == "iae") return {"IAE, ∫|error| dt", heading ? "°·s" : "m·s", heading ? kDeg : 1.0};
-  if (base == "settling_time") return {"settling time", "s", 1.0};
-  if (base == "steady_state_error")
-    return {"steady-state error", heading ? "°" : "m", heading ? kDeg : 1.0};
-  if (base == "total_variation_rate") return {"fin total variation rate", "°/s", kDeg};
-  if (base == "high_frequency_power") return {"fin power above 1 Hz", "deg²", kDeg * kDeg};
-  if (base == "saturation_fraction") return {"time at the fin limit", "%", 100.0};
-  if (base == "final_depth_error_m") return {"final depth error z_d − z", "m", 1.0};
-  if (base == "final_heading_error_deg") return {"final heading error ψ_d − ψ", "°", 1.0};
-  // A metric added later: its name and SI unit, radians shown as degrees.
-  if (unit == "rad") return {std::string(name), "°", kDeg};
-  if (unit == "rad/s") return {std::string(name), "°/s", kDeg};
-  return {std::string(name), std::string(unit), 1.0};
+  const std::string u = printed_unit(unit);
+  if (base.starts_with("iae_")) return {"IAE, ∫|e| dt", u};
+  if (base.starts_with("settling_time")) return {"settling time", u};
+  if (base.starts_with("steady_state_error")) return {"steady-state error", u};
+  if (base.starts_with("actuator_variation")) return {"fin variation Σ|Δδ| / T", u};
+  if (base.starts_with("high_frequency_power")) return {"fin power above 1 Hz", u};
+  if (base.starts_with("saturation_fraction")) return {"time at the fin limit", "%", 100.0};
+  if (base == "final_depth_error_m") return {"final depth error z_d − z", u};
+  if (base == "final_heading_error_deg") return {"final heading error ψ_d − ψ", u};
+  // A metric added later: its name (shown as written) and unit.
+  return {gp::enhanced_literal(name), u};
 }
 
 std::string number(double v) {
@@ -137,6 +146,7 @@ std::string histogram_script(std::string_view name, std::string_view channel,
       "# (angles in degrees, rates in °/s, fractions in %; a metric no run has is left out).\n"
       "# Run from this directory: gnuplot {0}.gp; gnuplot figures.gp draws all.\n"
       "reset\nload 'common.gp'\n{3}"
+      "set title offset 0, 0\n"
       "set style fill solid 0.85 border lc rgb '#1f4e79'\n"
       "set grid noxtics ytics\nset ylabel 'runs' font ',11'\nset tics font ',10'\n"
       "set format x '%.3g'\nset xtics nomirror out\nset ytics nomirror out\n",
@@ -163,7 +173,7 @@ std::string histogram_script(std::string_view name, std::string_view channel,
   const std::size_t cols = std::min<std::size_t>(panels, 4);
   const std::size_t rows = (panels + cols - 1) / cols;
   const int height = static_cast<int>(110 + 380 * rows);
-  const double bottom = 70.0 / height, top = 1.0 - 60.0 / height;
+  const double bottom = 70.0 / height, top = 1.0 - 90.0 / height;
   std::string body = fmt::format(
       "  set multiplot layout {},{} title {} noenhanced font ',14' margins 0.05, 0.99, {}, {} "
       "spacing 0.055, {}\n",

@@ -132,10 +132,17 @@ std::string summary_json(const Campaign& campaign, const CampaignResults& result
                        summary_json_object(s), json_number(s.worst),
                        s.worst_index >= 0 ? fmt::format("{}", s.worst_index) : "null");
   }
-  out += "\n  },\n  \"failed_runs\": [";
+  // The first kFailedRunsListed failed runs (runs.csv has every run): summary.json stays small
+  // whatever N (10⁶ failed runs would be ≈ 100 MB of JSON).
+  constexpr std::int64_t kFailedRunsListed = 1000;
+  const std::int64_t failures = summary.diverged + summary.bad_input + summary.acceptance_failed;
+  out += fmt::format("\n  }},\n  \"failed_runs_listed\": {},\n  \"failed_runs\": [",
+                     std::min(failures, kFailedRunsListed));
   bool first = true;
+  std::int64_t listed = 0;
   results.for_each([&](const RunRecord& r) {
     if (!failed(r) && !(r.outcome == RunOutcome::finished && !r.acceptance_passed)) return;
+    if (listed++ == kFailedRunsListed) return;
     out += fmt::format(
         "{}\n    {{\"index\": {}, \"seed\": {}, \"status\": {}, \"acceptance_passed\": {}, "
         "\"reason\": {}}}",

@@ -159,8 +159,8 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
   const Overlay overlays[] = {
       {"depth", "depth z", options.depth_reference, "z [m]", 2, 3, true, false},
       {"heading", "heading ψ", options.heading_reference, "ψ [°]", 4, 5, false, false},
-      {"stern_planes", "stern planes δ_s", "", "δ_s [°]", 6, 0, false, true},
-      {"rudders", "rudders δ_r", "", "δ_r [°]", 7, 0, false, true},
+      {"stern_planes", "stern planes", "", "δ_s [°]", 6, 0, false, true},
+      {"rudders", "rudders", "", "δ_r [°]", 7, 0, false, true},
   };
   const std::size_t n = entries.size();
   // Panels stacked, one per controller, sharing the time axis and the y range.
@@ -197,9 +197,9 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
          "  afsmc_lo = afsmc_lo - afsmc_pad\n  afsmc_hi = afsmc_hi + afsmc_pad\n}\n";
     s += o.reversed ? "set yrange [afsmc_hi:afsmc_lo]\n" : "set yrange [afsmc_lo:afsmc_hi]\n";
     s += fmt::format(
-        "set autoscale xfix\nset ylabel {}\nset xzeroaxis lt -1 lw 0.5\n"
+        "set autoscale xfix\nset xzeroaxis lt -1 lw 0.5\n"
         "set lmargin at screen {}\nset rmargin at screen {}\n",
-        gp::quote(o.ylabel), gp::kLeft, gp::kRight);
+        gp::kLeft, gp::kRight);
     std::string body = fmt::format("  set multiplot title {} noenhanced\n", gp::quote(title));
     for (std::size_t i = 0; i < n; ++i) {
       const double panel_top = top - step * static_cast<double>(i);
@@ -207,9 +207,11 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
       const bool last = i + 1 == n;
       body += fmt::format(
           "  set tmargin at screen {}\n  set bmargin at screen {}\n"
-          "  set label 1 {} noenhanced at graph 0.01, graph 0.92 left front font ',12' "
-          "boxed\n",
-          panel_top, panel_bottom, gp::quote(entries[i].controller));
+          "  # The controller names its panel in the y label, beside no data.\n"
+          "  set ylabel {}\n",
+          panel_top, panel_bottom,
+          gp::double_quote(fmt::format("{{/:Bold {}}}\n{}",
+                                       gp::enhanced_literal(entries[i].controller), o.ylabel)));
       body += last ? "  set format x '%g'\n  set xlabel 'time t [s]'\n"
                    : "  set format x ''\n  unset xlabel\n";
       if (i > 0) body += "  unset key\n";

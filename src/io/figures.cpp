@@ -355,18 +355,17 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
       "set ylabel {}\n"
       "set xzeroaxis lt -1 lw 0.5\n",
       gp::quote(ylabel));
-  const std::string command_title =
-      fmt::format("command {} (drawn where it differs)", f.command_symbol);
+  const std::string command_title = fmt::format("command {} (where it differs)", f.command_symbol);
   std::string body;
   // The whole run, with the zoomed window shaded.
   body += fmt::format(
       "  set multiplot\n"
       "  set lmargin at screen {0}\n  set rmargin at screen {1}\n"
-      "  set tmargin at screen {2}\n  set bmargin at screen 0.52\n"
+      "  set tmargin at screen {2}\n  set bmargin at screen 0.55\n"
       "  set title {3} noenhanced\n"
-      "  set xlabel 'time t [s]'\n  set autoscale xfix\n",
+      "  unset xlabel\n  set autoscale xfix\n",
       gp::kLeft, gp::kRight, gp::kTop,
-      gp::quote(heading_text(o, fmt::format("{} {}, actual and commanded", f.name, f.symbol))));
+      gp::quote(heading_text(o, fmt::format("{}, actual and commanded", f.name))));
   const bool zoom = plan.has(f.actual);
   if (zoom)
     body += fmt::format(
@@ -386,12 +385,13 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
         "  unset object 1\n"
         "  # The zoomed window: the {2} s where {0} varies most (the last {2} s if it never "
         "moves).\n"
-        "  set tmargin at screen 0.40\n  set bmargin at screen 0.08\n"
+        "  set tmargin at screen 0.40\n  set bmargin at screen {3}\n"
+        "  set xlabel 'time t [s]'\n  set title offset 0, 0\n"
         "  set title sprintf('zoom: %s %.4g–%.4g s', afsmc_zoom_{0}_busy ? 'the "
         "{2} s of largest variation,' : 'the last {2} s (the fin never moves),', "
         "afsmc_zoom_{0}_from, afsmc_zoom_{0}_to)\n"
         "  set xrange [afsmc_zoom_{0}_from:afsmc_zoom_{0}_to]\n",
-        f.actual, f.figure, gp::number(o.zoom_s));
+        f.actual, f.figure, gp::number(o.zoom_s), gp::kBottom);
     std::vector<std::string> window{
         element(plan.vs_time(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.45", "")};
     if (plan.has(f.command))
@@ -456,11 +456,13 @@ std::optional<FigureScript> path_3d_figure(const SeriesPlan& plan, const FigureO
       "stats {1} using {4} nooutput\n"
       "afsmc_z_floor = STATS_max + 0.02*(STATS_max - STATS_min) + 1e-6\n"
       "afsmc_z_top = STATS_min\n"
-      "set zrange [afsmc_z_top:afsmc_z_floor] reverse\n"
+      "# [deep:shallow]: gnuplot ignores `reverse` on an explicit range\n"
+      "set zrange [afsmc_z_floor:afsmc_z_top]\n"
       "set xyplane at afsmc_z_floor\n"
       "set view 62, 35, 1, 1.15\n"
       "set grid xtics ytics ztics\n"
-      "set key at screen 0.97, screen 0.92 right top vertical samplen 3\n"
+      "set key at screen 0.97, screen 0.86 right top vertical samplen 3\n"
+      "set title offset 0, -1.5\n"
       "set lmargin 0\nset rmargin 0\nset tmargin 0\nset bmargin 0\n",
       gp::quote(heading_text(o, "path in the earth frame (north, east, depth)")), data, cx, cy, cz);
   const std::string xyz = fmt::format("{}:{}:{}", cx, cy, cz);
@@ -513,9 +515,10 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
     for (const TimeCurve& c : p.curves)
       if (plan.has(c.key)) elements.push_back(element(plan.vs_time(c.key), c.style, c.title));
     if (elements.empty()) continue;
+    // Each panel undoes what the one before it set (a `reset` inside a multiplot would also
+    // undo the panel's place); its place is set below, at screen fractions.
     std::string text = fmt::format(
-        "  reset\n  load 'common.gp'\n"
-        "  set lmargin -1\n  set rmargin -1\n  set tmargin -1\n  set bmargin -1\n"
+        "  set yrange [*:*] noreverse\n  unset xzeroaxis\n  set title offset 0, 0\n"
         "  set key top right horizontal samplen 2 spacing 1 width 0 opaque box lc rgb "
         "'#bbbbbb' font ',10'\n"
         "  set title {} font ',12'\n"
@@ -536,12 +539,21 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
   if (panels.size() < 2) return std::nullopt;
   const std::size_t rows = panels.size() > 3 ? 2 : 1, cols = (panels.size() + rows - 1) / rows;
   std::string s = header("summary", "the run at a glance: six panels");
-  std::string body = fmt::format(
-      "  set multiplot layout {},{} title {} noenhanced font ',14' margins 0.05, 0.985, 0.07, "
-      "0.9 spacing 0.06, 0.13\n",
-      rows, cols, gp::quote(heading_text(o, "summary")));
-  for (const auto& p : panels)
-    body += p;
+  std::string body = fmt::format("  set multiplot title {} noenhanced font ',14'\n",
+                                 gp::quote(heading_text(o, "summary")));
+  // The panels on a fixed grid (screen fractions): the same plot areas in every summary.
+  constexpr double kL = 0.05, kR = 0.985, kB = 0.07, kT = 0.9, kGapX = 0.06, kGapY = 0.13;
+  const double w = (kR - kL - kGapX * static_cast<double>(cols - 1)) / static_cast<double>(cols);
+  const double h = (kT - kB - kGapY * static_cast<double>(rows - 1)) / static_cast<double>(rows);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const double left = kL + static_cast<double>(i % cols) * (w + kGapX);
+    const double top = kT - static_cast<double>(i / cols) * (h + kGapY);
+    body += fmt::format(
+        "  set lmargin at screen {}\n  set rmargin at screen {}\n"
+        "  set tmargin at screen {}\n  set bmargin at screen {}\n",
+        gp::number(left), gp::number(left + w), gp::number(top), gp::number(top - h));
+    body += panels[i];
+  }
   body += "  unset multiplot\n";
   s += gp::multi_output("summary", body, 1500, 900);
   return FigureScript{"summary", std::move(s)};

@@ -28,6 +28,34 @@ inline std::string quote(std::string_view s) {
   return out + "'";
 }
 
+//! A gnuplot double-quoted string literal (line breaks kept as \\n, \\ and " escaped; other
+//! control characters become spaces): for text on two lines.
+inline std::string double_quote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '"' || c == '\\')
+      (out += '\\') += c;
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += ' ';
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+//! User text inside an enhanced-text string, shown as written: the characters enhanced text
+//! gives a meaning (_ ^ { } @ & ~ \\) escaped with a backslash (for a single-quoted string).
+inline std::string enhanced_literal(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    if (std::string_view("_^{}@&~\\").find(c) != std::string_view::npos) out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 //! A number as gnuplot reads it back exactly (shortest round trip; "NaN" for NaN, ±1e308 never
 //! needed: callers pass finite values or test first).
 inline std::string number(double v) {

@@ -20,6 +20,7 @@
 
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "gnuplot_script.hpp"
 
 namespace {
 
@@ -245,7 +246,17 @@ TEST(FigureScripts, EveryFigureLoadsCommonAndWritesPngAndSvg) {
   }
   // Single-panel figures share one canvas; the summary is a 2×3 multiplot.
   EXPECT_TRUE(contains(text_of(scripts, "depth"), "set terminal pngcairo size 1000,600"));
-  EXPECT_TRUE(contains(text_of(scripts, "summary"), "set multiplot layout 2,3"));
+  {
+    // Six panels, each placed at screen fractions (a `reset` inside the multiplot would undo
+    // the places and draw every panel over the whole canvas).
+    const std::string& summary = text_of(scripts, "summary");
+    std::size_t panels = 0;
+    for (std::size_t p = summary.find("set lmargin at screen"); p != std::string::npos;
+         p = summary.find("set lmargin at screen", p + 1))
+      ++panels;
+    EXPECT_EQ(panels, 6U);
+    EXPECT_FALSE(contains(summary.substr(summary.find("set multiplot")), "reset"));
+  }
   EXPECT_TRUE(contains(text_of(scripts, "summary"), "size 1500,900"));
   EXPECT_TRUE(contains(text_of(scripts, "summary"), "κ̂"));
 }
@@ -287,7 +298,7 @@ TEST(FigureScripts, FinFiguresDrawTheLimitsAZoomAndTheCommandOnlyWhereItDiffers)
     EXPECT_TRUE(contains(s, "limit ±%.4g°"));
     EXPECT_TRUE(contains(s, "set multiplot"));
     EXPECT_TRUE(contains(s, "zoom: "));
-    EXPECT_TRUE(contains(s, "(drawn where it differs)"));
+    EXPECT_TRUE(contains(s, "(where it differs)"));
   }
   EXPECT_TRUE(contains(text_of(scripts, "stern_planes"), "afsmc_zoom_delta_s_from"));
   EXPECT_TRUE(contains(text_of(scripts, "rudders"), "afsmc_zoom_delta_r_from"));
@@ -413,8 +424,12 @@ TEST(Overlays, OnePanelPerControllerEachWithTheReferenceAndTheSameAxes) {
   for (const char* c : {"afsmc", "smc", "pid"})
     EXPECT_TRUE(contains(common, fmt::format("'../{}/trajectory.csv'", c))) << c;
   const std::string& depth = text_of(scripts, "depth");
+  // Each panel is named in its y label (no box over the data); a name's _ is shown as written.
   for (const char* c : {"afsmc", "smc", "pid"})
-    EXPECT_TRUE(contains(depth, fmt::format("set label 1 '{}' noenhanced", c))) << c;
+    EXPECT_TRUE(contains(depth, fmt::format("set ylabel \"{{/:Bold {}}}\\nz [m]\"", c))) << c;
+  EXPECT_FALSE(contains(depth, "boxed"));
+  EXPECT_EQ(afsmc::io::gp::enhanced_literal("integral_smc^{2}"), "integral\\_smc\\^\\{2\\}");
+  EXPECT_EQ(afsmc::io::gp::double_quote("a\\_b\nc\"d"), "\"a\\\\_b\\nc\\\"d\"");
   const auto count = [](const std::string& s, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1))

@@ -214,7 +214,8 @@ TEST(ScenarioFile, TomlParserDefectsAreSyntaxErrors) {
     }
   }
   // Non-ASCII text where TOML allows it is read.
-  const Scenario s = parse_scenario("# \xc3\xa7\nname = \"D\xc3\xa9p\"\ndescription = '''\xc3\xbc'''\n", "ok.toml");
+  const Scenario s = parse_scenario(
+      "# \xc3\xa7\nname = \"D\xc3\xa9p\"\ndescription = '''\xc3\xbc'''\n", "ok.toml");
   EXPECT_EQ(s.name, "D\xc3\xa9p");
   EXPECT_EQ(s.description, "\xc3\xbc");
   // --set values go through the same check.

@@ -44,10 +44,10 @@ struct CampaignExecution {
                                            const CampaignExecution& execution);
 
 //! envelope.csv: per instant of campaign.grid(): t, then for z [m] and psi [rad] the min, p5,
-//! p50, p95 and max over the finished runs (z_m_min, z_m_p5, …, psi_deg_max: depth in m, heading in degrees), runs (how many runs
-//! have a value there: min and max are over them) and quantile_runs (those the quantiles are
-//! over: the finished runs of index < EnvelopeAccumulator::kQuantileRuns). Empty string when no
-//! run finished.
+//! p50, p95 and max over the finished runs (z_m_min, z_m_p5, …, psi_deg_max: depth in m, heading in
+//! degrees), runs (how many runs have a value there: min and max are over them) and quantile_runs
+//! (those the quantiles are over: the finished runs of index < EnvelopeAccumulator::kQuantileRuns).
+//! Empty string when no run finished.
 [[nodiscard]] std::string envelope_csv(const Campaign& campaign, const CampaignResults& results);
 
 //! Writes runs.csv, summary.json, summary.md and envelope.csv into `dir` (created if needed;
