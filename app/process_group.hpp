@@ -38,7 +38,7 @@ class ProcessGroup {
   int rank_ = 0;
   int size_ = 1;
   int local_size_ = 1;
-  bool initialized_mpi_ = false;
+  [[maybe_unused]] bool initialized_mpi_ = false;  // unused without MPI
 };
 
 }  // namespace afsmc::app

@@ -236,7 +236,7 @@ std::string envelope_script(std::string_view name, std::string_view quantity,
       fmt::format("'' using (column(\"t\")):{} with lines lw 2 lc rgb '#08306b' title 'median'",
                   c("p50"))};
   if (!reference_data.empty())
-    elements.push_back("$reference using 1:2 with lines ls 2 title 'reference (every run)'");
+    elements.emplace_back("$reference using 1:2 with lines ls 2 title 'reference (every run)'");
   s += gp::single_output(name, fmt::format("plot {}", fmt::join(elements, ", \\\n     ")));
   return s;
 }

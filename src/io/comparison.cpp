@@ -62,7 +62,7 @@ std::string comparison_json(const std::string& scenario,
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const auto& e = entries[i];
     out +=
-        fmt::format("    {{\"controller\": {}, \"status\": \"{}\", \"passed\": {}, \"run_dir\": {}",
+        fmt::format(R"(    {{"controller": {}, "status": "{}", "passed": {}, "run_dir": {})",
                     quoted_string(e.controller), e.status, e.acceptance.passed() ? "true" : "false",
                     quoted_string(e.run_dir.filename().string()));
     for (std::size_t c = 0; c < 2; ++c) {

@@ -3,9 +3,9 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX kill, sigaction
 #include <sys/wait.h>
-#include <time.h>
+#include <time.h>  // NOLINT(modernize-deprecated-headers): POSIX clock_gettime
 #include <unistd.h>
 
 #include <algorithm>
@@ -150,8 +150,8 @@ SeriesPlan plan_series(const std::vector<std::string>& columns) {
   if (has("psi_ref"))
     tracking.push_back(
         {"psi_ref",
-         has("psi") ? "(deg(afsmc_psi + ssa(column(\"psi_ref\") - column(\"psi\"))))"
-                    : "(deg(column(\"psi_ref\")))",
+         has("psi") ? R"((deg(afsmc_psi + ssa(column("psi_ref") - column("psi")))))"
+                    : R"((deg(column("psi_ref"))))",
          has("psi") ? "reference ψ_d, at its angle nearest ψ (the error is ssa(ψ_d − ψ)) [°]"
                     : "reference ψ_d [°]"});
   plan.add_group(std::move(tracking));
@@ -176,7 +176,7 @@ SeriesPlan plan_series(const std::vector<std::string>& columns) {
   if (has("current_n") && has("current_e") && has("current_d"))
     current.push_back(
         {"current_speed",
-         "(sqrt(column(\"current_n\")**2 + column(\"current_e\")**2 + column(\"current_d\")**2))",
+         R"((sqrt(column("current_n")**2 + column("current_e")**2 + column("current_d")**2)))",
          "current speed |V_c| [m/s]"});
   for (const char* c : {"current_n", "current_e", "current_d"})
     if (has(c)) current.push_back({c, fmt::format("({})", col(c)), fmt::format("{} [m/s]", c)});
@@ -547,7 +547,8 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
   const double h = (kT - kB - kGapY * static_cast<double>(rows - 1)) / static_cast<double>(rows);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const double left = kL + static_cast<double>(i % cols) * (w + kGapX);
-    const double top = kT - static_cast<double>(i / cols) * (h + kGapY);
+    const std::size_t row = i / cols;
+    const double top = kT - static_cast<double>(row) * (h + kGapY);
     body += fmt::format(
         "  set lmargin at screen {}\n  set rmargin at screen {}\n"
         "  set tmargin at screen {}\n  set bmargin at screen {}\n",

@@ -75,6 +75,7 @@ std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
 
 std::string metric_fields_markdown(const std::vector<sim::ChannelSpec>& channels) {
   std::vector<std::vector<MetricField>> fields;
+  fields.reserve(channels.size());
   for (const sim::ChannelSpec& c : channels)
     fields.push_back(metric_fields(c, ChannelMetricsResult{}));
   std::string md = "| metric |";

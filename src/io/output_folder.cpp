@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <stdio.h>  // renameat2 (glibc ≥ 2.28)
+#include <stdio.h>  // NOLINT(modernize-deprecated-headers): renameat2 (glibc ≥ 2.28)
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -27,7 +27,7 @@ fs::path beside(const fs::path& target, std::string_view suffix) {
 }  // namespace
 
 namespace {
-fs::path normalized(fs::path target) {
+fs::path normalized(const fs::path& target) {
   return target.filename().empty() ? target.parent_path() : target;  // "out/x/" → "out/x"
 }
 }  // namespace

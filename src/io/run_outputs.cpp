@@ -131,7 +131,8 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
   return out;
 }
 
-RunWriter::RunWriter(const std::filesystem::path& dir, sim::Run& run, bool background) : dir_(dir) {
+RunWriter::RunWriter(std::filesystem::path dir, sim::Run& run, bool background)
+    : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_);
   trajectory_ = std::make_unique<CsvWriter>(dir_ / "trajectory.csv");
   if (background) {

@@ -84,3 +84,11 @@ set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)
 add_test(NAME cli.outputs_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_documented.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outputs_documented)
+# Every shell command of the README runs as typed (in the Release build: under the sanitizers
+# the 1000-run campaign alone would take minutes).
+if(NOT AFSMC_SANITIZE AND AFSMC_BUILD_EXAMPLES)
+  add_test(NAME cli.readme_commands
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_commands)
+  set_tests_properties(cli.readme_commands PROPERTIES TIMEOUT 600)
+endif()

@@ -37,9 +37,13 @@ class Vehicle {
   static constexpr std::size_t channel_count = 2;
   static constexpr std::size_t depth = 0, heading = 1;
 
-  Vehicle(const Remus100& dynamics, const FinActuator& fins, const OceanCurrent& current,
-          const SensorNoise& sensors, const State& initial)
-      : dynamics_(dynamics), fins_(fins), current_(current), sensors_(sensors), initial_(initial) {
+  Vehicle(Remus100 dynamics, FinActuator fins, OceanCurrent current, const SensorNoise& sensors,
+          State initial)
+      : dynamics_(std::move(dynamics)),
+        fins_(std::move(fins)),
+        current_(std::move(current)),
+        sensors_(sensors),
+        initial_(std::move(initial)) {
     const double limit = fins_.parameters().amplitude_limit;
     channels_[depth] = {"depth", "z", "z_ref", "delta_s", "m", false, limit};
     channels_[heading] = {"heading", "psi", "psi_ref", "delta_r", "rad", true, limit};

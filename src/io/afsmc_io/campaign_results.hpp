@@ -50,8 +50,8 @@ class EnvelopeAccumulator {
   }
 
   void encode(std::string& out) const;
-  //! Reads what encode wrote at `bytes` (advanced past it); std::runtime_error if malformed.
-  void decode(std::string_view& bytes);
+  //! Reads what encode wrote at `in` (advanced past it); std::runtime_error if malformed.
+  void decode(std::string_view& in);
 
  private:
   std::size_t points_ = 0, columns_ = 0;
@@ -99,9 +99,9 @@ class CampaignResults {
   //! As bytes, to move them between the processes of one campaign (MPI ranks of one build on one
   //! kind of machine: native byte order and IEEE doubles, copied bit for bit).
   void encode(std::string& out) const;
-  //! The results encoded one after the other in `bytes`, merged. std::runtime_error on a
+  //! The results encoded one after the other in `in`, merged. std::runtime_error on a
   //! truncated or malformed buffer.
-  [[nodiscard]] static CampaignResults decode(std::string_view bytes);
+  [[nodiscard]] static CampaignResults decode(std::string_view in);
 
  private:
   [[nodiscard]] std::size_t slot(std::int64_t index) const noexcept {

@@ -37,7 +37,7 @@ class RunWriter {
   //! their own while the run flies (sim::BackgroundSink): for a single run, whose wall time it
   //! nearly halves; a campaign, whose runs fill the cores already, writes in place.
   //! std::runtime_error naming what it cannot create.
-  RunWriter(const std::filesystem::path& dir, sim::Run& run, bool background = true);
+  RunWriter(std::filesystem::path dir, sim::Run& run, bool background = true);
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
   RunWriter(RunWriter&&) noexcept;

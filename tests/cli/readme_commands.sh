@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# readme_commands.sh SOURCE_DIR BUILD_DIR WORKDIR: every shell command of the README runs as
+# typed and exits 0. The ```sh blocks are read from README.md (continuation lines joined) and
+# each command is run by bash in WORKDIR, where build/ is the build tree and scenarios/ the
+# shipped scenarios, so that the README's relative paths hold. `bash scripts/setup.sh` and
+# `bash scripts/test.sh` are what CI itself runs (the test would run itself): only checked to
+# exist.
+set -uo pipefail
+src="$1"; build="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
+ln -s "$build" build
+ln -s "$src/scenarios" scenarios
+fail() { echo "FAIL: $*"; exit 1; }
+
+mapfile -t commands < <(awk '
+  /^```sh[[:space:]]*$/ { inside = 1; line = ""; next }
+  /^```/ { inside = 0; next }
+  inside {
+    if ($0 ~ /\\$/) { line = line substr($0, 1, length($0) - 1); next }
+    print line $0; line = ""
+  }' "$src/README.md")
+[ "${#commands[@]}" -ge 5 ] || fail "found only ${#commands[@]} commands in README.md"
+
+ran=0
+for c in "${commands[@]}"; do
+  case "$c" in
+    "bash scripts/setup.sh"* | "bash scripts/test.sh"*)
+      script=${c#bash }; script=${script%% *}
+      test -f "$src/$script" || fail "README names $script, which does not exist"
+      continue ;;
+  esac
+  echo "\$ $c"
+  if ! bash -c "$c" > out.log 2>&1; then
+    tail -20 out.log
+    fail "README command failed: $c"
+  fi
+  ran=$((ran + 1))
+done
+echo "all $ran README commands ran"
