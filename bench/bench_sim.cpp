@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "afsmc/make_run.hpp"
+#include "afsmc_io/csv_writer.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/run_outputs.hpp"
@@ -118,10 +119,22 @@ const afsmc::Trajectory& flown_trajectory() {
   return run->trajectory();
 }
 
+//! The writer `afsmc run` streams trajectory.csv through (io::CsvWriter: each row formatted
+//! into its 64 KiB buffer), fed the rows of a paper-disturbed run, writing to /dev/null so that
+//! the disk is not what is measured.
 void BM_TrajectoryCsv(benchmark::State& bench) {
   const afsmc::Trajectory& t = flown_trajectory();
-  for (auto _ : bench)
-    benchmark::DoNotOptimize(afsmc::io::trajectory_csv(t));
+  std::vector<double> row(t.columns());
+  for (auto _ : bench) {
+    afsmc::io::CsvWriter writer("/dev/null");
+    writer.header(t.names());
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      for (std::size_t c = 0; c < t.columns(); ++c)
+        row[c] = t.at(r, c);
+      writer.row(row);
+    }
+    writer.finish();
+  }
   bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(t.rows()));
 }
 BENCHMARK(BM_TrajectoryCsv)->Unit(benchmark::kMillisecond);

@@ -142,7 +142,7 @@ std::string summary_json(const Campaign& campaign, const CampaignResults& result
   std::int64_t listed = 0;
   results.for_each([&](const RunRecord& r) {
     if (!failed(r) && !(r.outcome == RunOutcome::finished && !r.acceptance_passed)) return;
-    if (listed++ == kFailedRunsListed) return;
+    if (listed++ >= kFailedRunsListed) return;
     out += fmt::format(
         "{}\n    {{\"index\": {}, \"seed\": {}, \"status\": {}, \"acceptance_passed\": {}, "
         "\"reason\": {}}}",

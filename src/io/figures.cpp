@@ -164,7 +164,7 @@ SeriesPlan plan_series(const std::vector<std::string>& columns) {
                       has(f.actual)
                           ? fmt::format("(differs({}, {}))", col(f.command), col(f.actual))
                           : deg_of(f.command),
-                      fmt::format("{} where it differs from {} by more than 1e-4 rad, else NaN [°]",
+                      fmt::format("{} where it differs from {} by more than 0.1°, else NaN [°]",
                                   f.command, f.actual)});
   }
   plan.add_group(std::move(fins));
@@ -223,8 +223,8 @@ std::string common_script(const SeriesPlan& plan, const FigureOptions& options) 
        "  unwrap(x) = (afsmc_uw_off = afsmc_uw_prev != afsmc_uw_prev ? 0 : x - afsmc_uw_prev > "
        "pi ? afsmc_uw_off - 2*pi : x - afsmc_uw_prev < -pi ? afsmc_uw_off + 2*pi : "
        "afsmc_uw_off, afsmc_uw_prev = x, x + afsmc_uw_off)\n"
-       "  # a command [°] where it differs from the actual by more than 1e-4 rad, else NaN\n"
-       "  differs(c, a) = abs(c - a) > 1e-4 ? deg(c) : NaN\n";
+       "  # a command [°] where it differs from the actual by more than 0.1° (visibly), else NaN\n"
+       "  differs(c, a) = abs(c - a) > pi/1800 ? deg(c) : NaN\n";
   for (std::size_t b = 0; b < plan.blocks().size(); ++b) {
     const auto& block = plan.blocks()[b];
     s += fmt::format("  # $series{}: 1 t [s]", b + 1);
@@ -372,12 +372,13 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
         "  set object 1 rect from afsmc_zoom_{0}_from, graph 0 to afsmc_zoom_{0}_to, graph 1 "
         "behind fc rgb '#ececec' fs solid 1.0 noborder\n",
         f.actual);
+  // The command first, the actual drawn over it: the line is never hidden under the points.
   std::vector<std::string> full;
+  if (plan.has(f.command))
+    full.push_back(element(plan.vs_time(f.command), "with points ls 3", command_title));
   if (plan.has(f.actual))
     full.push_back(element(plan.vs_time(f.actual), "with lines ls 1 lw 1",
                            fmt::format("actual {}", f.symbol)));
-  if (plan.has(f.command))
-    full.push_back(element(plan.vs_time(f.command), "with points ls 3", command_title));
   body += "  if (has_limit) {\n    " + plot_command(full) + ", \\\n     " + limit_elements(true) +
           "\n  } else {\n    " + plot_command(full) + "\n  }\n";
   if (zoom) {
@@ -392,10 +393,11 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
         "afsmc_zoom_{0}_from, afsmc_zoom_{0}_to)\n"
         "  set xrange [afsmc_zoom_{0}_from:afsmc_zoom_{0}_to]\n",
         f.actual, f.figure, gp::number(o.zoom_s), gp::kBottom);
-    std::vector<std::string> window{
-        element(plan.vs_time(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.45", "")};
+    std::vector<std::string> window;
     if (plan.has(f.command))
       window.push_back(element(plan.vs_time(f.command), "with points ls 3 pt 6 ps 0.9 lw 1.5", ""));
+    window.push_back(
+        element(plan.vs_time(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.45", ""));
     body += "  if (has_limit) {\n    " + plot_command(window) + ", \\\n     " +
             limit_elements(false) + "\n  } else {\n    " + plot_command(window) + "\n  }\n";
   }

@@ -184,6 +184,25 @@ TEST(Campaign, DivergingRunsAreRecordedWithTheirTimeAndTheCampaignGoesOn) {
   EXPECT_NE(json.find(fmt::format("\"diverged\": {}", diverged)), std::string::npos);
 }
 
+TEST(Campaign, SummaryJsonListsTheFirstThousandFailedRunsOnly) {
+  // 1003 runs of 0.2 s: none reaches 10 m, so every one fails its acceptance.
+  CampaignOptions o = short_campaign(1003);
+  o.sets = {"simulation.duration_s=0.2"};
+  const Campaign c(o);
+  const auto results = afsmc::io::run_campaign(c, {0, 1003}, {2});
+  const std::string json =
+      afsmc::io::summary_json(c, results, afsmc::io::summarize_campaign(results), {});
+  EXPECT_NE(json.find("\"failures\": 1003"), std::string::npos);
+  EXPECT_NE(json.find("\"failed_runs_listed\": 1000"), std::string::npos);
+  std::size_t listed = 0;
+  for (std::size_t p = json.find("{\"index\": "); p != std::string::npos;
+       p = json.find("{\"index\": ", p + 1))
+    ++listed;
+  EXPECT_EQ(listed, 1000U);
+  EXPECT_NE(json.find("{\"index\": 999,"), std::string::npos);
+  EXPECT_EQ(json.find("{\"index\": 1000,"), std::string::npos);
+}
+
 TEST(Campaign, AStopRequestedBeforehandStartsNoRun) {
   const Campaign c(short_campaign(5));
   const std::atomic<bool> stop{true};

@@ -289,7 +289,7 @@ TEST(FigureScripts, FinFiguresDrawTheLimitsAZoomAndTheCommandOnlyWhereItDiffers)
   const auto scripts = figure_scripts(all_columns(), options());
   const std::string& common = text_of(scripts, "common");
   EXPECT_TRUE(contains(common, "afsmc_fin_limit = 13.6")) << "the limit in degrees";
-  EXPECT_TRUE(contains(common, "differs(c, a) = abs(c - a) > 1e-4 ? deg(c) : NaN"));
+  EXPECT_TRUE(contains(common, "differs(c, a) = abs(c - a) > pi/1800 ? deg(c) : NaN"));
   for (const char* fin : {"stern_planes", "rudders"}) {
     SCOPED_TRACE(fin);
     const std::string& s = text_of(scripts, fin);
