@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "afsmc/make_run.hpp"
-#include "afsmc_io/csv_writer.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
+#include "afsmc_io/csv_writer.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
