@@ -36,7 +36,7 @@ fs::path OutputFolder::staging_for(const fs::path& target) {
   return beside(normalized(target), "staging");
 }
 
-OutputFolder::OutputFolder(fs::path target) : target_(normalized(std::move(target))) {
+OutputFolder::OutputFolder(const fs::path& target) : target_(normalized(target)) {
   if (target_.empty() || target_.filename() == "." || target_.filename() == "..")
     throw std::runtime_error(
         fmt::format("{}: not a folder one can write outputs into", target_.string()));

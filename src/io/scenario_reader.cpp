@@ -497,22 +497,23 @@ void check_ascii_outside_strings(std::string_view text, std::string_view source)
   };
   while (i < text.size()) {
     const char c = text[i];
+    // In a bare key or value a quote opens no string for toml++ ("a = 1'¡'"): it is skipped as
+    // any other ASCII character (the last branch).
+    const bool opens = (c != '"' && c != '\'') || i == 0 ||
+                       std::string_view("\t\n\r =[{,.").find(text[i - 1]) != std::string_view::npos;
     if (c == '#') {
       while (i < text.size() && text[i] != '\n')
         advance(1);
-    } else if ((c == '"' || c == '\'') && i > 0 &&
-               std::string_view("\t\n\r =[{,.").find(text[i - 1]) == std::string_view::npos) {
-      advance(1);  // in a bare key or value a quote opens no string for toml++ ("a = 1'¡'")
-    } else if (starts(R"(""")")) {
+    } else if (opens && starts(R"(""")")) {
       advance(3);
       skip_string(R"(""")", true, true);
-    } else if (starts("'''")) {
+    } else if (opens && starts("'''")) {
       advance(3);
       skip_string("'''", false, true);
-    } else if (c == '"') {
+    } else if (opens && c == '"') {
       advance(1);
       skip_string("\"", true, false);
-    } else if (c == '\'') {
+    } else if (opens && c == '\'') {
       advance(1);
       skip_string("'", false, false);
     } else if (static_cast<unsigned char>(c) >= 0x80) {

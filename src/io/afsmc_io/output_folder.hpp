@@ -25,7 +25,7 @@ class OutputFolder {
   //! Takes the lock and creates an empty staging folder (and the target's parent). Throws
   //! OutputFolderBusy when another process holds the lock, std::runtime_error naming the path
   //! when it cannot create them.
-  explicit OutputFolder(std::filesystem::path target);
+  explicit OutputFolder(const std::filesystem::path& target);
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
   ~OutputFolder();
