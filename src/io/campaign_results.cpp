@@ -155,12 +155,7 @@ void CampaignResults::put(const RunRecord& r) {
     envelope_.add(r.index, {r.envelope_z, r.envelope_psi});
 }
 
-RunRecord CampaignResults::at(std::int64_t index) const {
-  RunRecord r;
-  r.index = index;
-  r.metrics.fill(kNaN);
-  if (!range_.contains(index)) return r;
-  const std::size_t k = slot(index);
+void CampaignResults::fill_columns(std::size_t k, RunRecord& r) const {
   r.outcome = static_cast<RunOutcome>(outcome_[k]);
   r.acceptance_passed = passed_[k] != 0;
   r.seed = seed_[k];
@@ -168,6 +163,15 @@ RunRecord CampaignResults::at(std::int64_t index) const {
               kCampaignMetricCount, r.metrics.begin());
   r.drawn.assign(drawn_.begin() + static_cast<std::ptrdiff_t>(k * vary_count_),
                  drawn_.begin() + static_cast<std::ptrdiff_t>((k + 1) * vary_count_));
+}
+
+RunRecord CampaignResults::at(std::int64_t index) const {
+  RunRecord r;
+  r.index = index;
+  r.metrics.fill(kNaN);
+  if (!range_.contains(index)) return r;
+  const std::size_t k = slot(index);
+  fill_columns(k, r);
   const auto it = std::lower_bound(reasons_.begin(), reasons_.end(), index,
                                    [](const auto& e, std::int64_t i) { return e.first < i; });
   if (it != reasons_.end() && it->first == index) r.reason = it->second;
@@ -181,13 +185,7 @@ void CampaignResults::for_each(const std::function<void(const RunRecord&)>& f) c
     const std::size_t k = slot(i);
     if (static_cast<RunOutcome>(outcome_[k]) == RunOutcome::not_run) continue;
     r.index = i;
-    r.outcome = static_cast<RunOutcome>(outcome_[k]);
-    r.acceptance_passed = passed_[k] != 0;
-    r.seed = seed_[k];
-    std::copy_n(metrics_.begin() + static_cast<std::ptrdiff_t>(k * kCampaignMetricCount),
-                kCampaignMetricCount, r.metrics.begin());
-    r.drawn.assign(drawn_.begin() + static_cast<std::ptrdiff_t>(k * vary_count_),
-                   drawn_.begin() + static_cast<std::ptrdiff_t>((k + 1) * vary_count_));
+    fill_columns(k, r);
     while (reason != reasons_.end() && reason->first < i)
       ++reason;
     r.reason.clear();

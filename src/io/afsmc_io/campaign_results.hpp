@@ -108,6 +108,9 @@ class CampaignResults {
     return static_cast<std::size_t>(index - range_.begin);
   }
 
+  //! Slot k's outcome, acceptance, seed, metrics and drawn values into `r` (not its reason).
+  void fill_columns(std::size_t k, RunRecord& r) const;
+
   RunRange range_;
   std::size_t vary_count_ = 0;
   std::vector<std::uint8_t> outcome_, passed_;
