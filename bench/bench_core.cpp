@@ -1,11 +1,13 @@
 // Controller hot path: one AFSMC channel step (6 rules, the paper's setup), fuzzy inference,
-// the pitch surface, and the SMC step. Run: build/bin/bench_core
+// the pitch surface, the SMC step, and an actuator spectrum over a run. Run: build/bin/bench_core
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 #include "afsmc/control/afsmc_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
+#include "afsmc/sim/welch_spectrum.hpp"
 #include "afsmc/surface/remus_surfaces.hpp"
 
 namespace {
@@ -65,5 +67,20 @@ void BM_SmcStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SmcStep);
+
+// One channel's actuator spectrum over a 200 s run at Ts = 0.01 s: 20 001 updates, 18 Welch
+// segments of 2048 points (the loop keeps one per channel). Compare with BM_WholeRun/200.
+void BM_WelchSpectrum200s(benchmark::State& state) {
+  std::vector<double> u(20001);
+  for (std::size_t k = 0; k < u.size(); ++k)
+    u[k] = 0.2 * std::sin(0.37 * static_cast<double>(k)) + (k % 7 == 0 ? 0.01 : 0.0);
+  for (auto _ : state) {
+    afsmc::sim::WelchSpectrum w(0.01, 20001);
+    for (const double v : u)
+      w.update(v);
+    benchmark::DoNotOptimize(w.result().psd[3]);
+  }
+}
+BENCHMARK(BM_WelchSpectrum200s)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

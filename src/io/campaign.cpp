@@ -180,6 +180,8 @@ RunRecord Campaign::run(std::int64_t index) const {
   std::optional<RunWriter> writer;
   if (!options_.keep_runs_dir.empty())
     writer.emplace(options_.keep_runs_dir / run_folder(index), s, false);
+  else
+    s.keep_spectra(false);  // no run folder: nothing reports them
   s.run();
   const sim::RunStatus& status = s.status();
   r.outcome =

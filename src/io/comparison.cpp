@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc_io/metric_fields.hpp"
+#include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/text_format.hpp"
 #include "gnuplot_script.hpp"
 
@@ -108,6 +110,68 @@ std::string comparison_markdown(const std::string& scenario,
       "index).\n";
   return md;
 }
+
+namespace {
+
+//! fin_spectra: one panel per channel, each controller's actuator density in it (log–log), from
+//! the runs' spectrum.csv; none unless every run has one.
+std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures_dir,
+                                            const std::string& scenario,
+                                            const std::vector<ComparisonEntry>& entries) {
+  std::error_code ec;
+  for (const ComparisonEntry& e : entries)
+    if (e.channels.size() != entries.front().channels.size() ||
+        !std::filesystem::is_regular_file(e.run_dir / "spectrum.csv", ec))
+      return std::nullopt;
+  const std::vector<sim::ChannelSpec>& channels = entries.front().channels;
+  if (channels.empty()) return std::nullopt;
+  std::string s =
+      "# afsmc comparison overlay 'fin_spectra': each controller's actuator power spectral\n"
+      "# density (Welch, from its spectrum.csv), one panel per channel. Run from this\n"
+      "# directory: gnuplot fin_spectra.gp; gnuplot figures.gp draws all.\n"
+      "reset\nload 'common.gp'\n"
+      "set datafile separator ','\nset datafile columnheaders\n"
+      "set logscale xy\nset format y '10^{%T}'\nset autoscale xfix\n"
+      "set grid xtics ytics lc rgb '#dddddd'\n";
+  s += fmt::format("set lmargin at screen {}\nset rmargin at screen {}\n", gp::kLeft, gp::kRight);
+  const std::size_t n = channels.size();
+  const int height = static_cast<int>(std::min<std::size_t>(150 + 260 * n, 2000));
+  const double top = 1.0 - 95.0 / height, bottom = 70.0 / height;
+  const double step = (top - bottom) / static_cast<double>(n), gap = 40.0 / height;
+  std::string body =
+      fmt::format("  set multiplot title {} noenhanced\n",
+                  gp::quote(fmt::format(
+                      "{}: actuator power spectral density, one panel per channel", scenario)));
+  for (std::size_t c = 0; c < n; ++c) {
+    const double panel_top = top - step * static_cast<double>(c);
+    const bool last = c + 1 == n;
+    const std::string unit = actuator_unit(channels[c]);
+    body +=
+        fmt::format("  set tmargin at screen {}\n  set bmargin at screen {}\n  set ylabel {}\n",
+                    panel_top, panel_top - step + gap,
+                    gp::double_quote(fmt::format(
+                        "{{/:Bold {}}} ({}) PSD [{}²/Hz]", gp::enhanced_literal(channels[c].name),
+                        gp::enhanced_literal(channels[c].actuator), unit == "deg" ? "°" : unit)));
+    body += last ? "  set format x '%g'\n  set xlabel 'frequency f [Hz]'\n"
+                 : "  set format x '%g'\n  unset xlabel\n";
+    if (c > 0) body += "  unset key\n";
+    std::vector<std::string> elements;
+    const std::string column = spectrum_column(channels[c]);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const auto data = std::filesystem::relative(entries[i].run_dir / "spectrum.csv", figures_dir);
+      elements.push_back(fmt::format(
+          "{} using 1:(column(\"{}\") > 0 ? column(\"{}\") : NaN) with lines lt {} lw 1.5 "
+          "title {}",
+          gp::quote(data.string()), column, column, i + 1, gp::quote(entries[i].controller)));
+    }
+    body += fmt::format("  plot {}\n", fmt::join(elements, ", "));
+  }
+  body += "  unset multiplot\n";
+  s += gp::multi_output("fin_spectra", body, gp::kWidth, height);
+  return FigureScript{"fin_spectra", std::move(s)};
+}
+
+}  // namespace
 
 std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_dir,
                                           const std::string& scenario,
@@ -235,6 +299,8 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
     s += gp::multi_output(o.name, body, gp::kWidth, height);
     scripts.push_back({o.name, s});
   }
+  if (auto spectra = spectra_overlay(figures_dir, scenario, entries))
+    scripts.push_back(std::move(*spectra));
   return scripts;
 }
 

@@ -24,6 +24,8 @@
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc_io/atomic_file.hpp"
+#include "afsmc_io/metric_fields.hpp"
+#include "afsmc_io/run_outputs.hpp"
 #include "gnuplot_script.hpp"
 
 namespace afsmc::io {
@@ -406,6 +408,34 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
   return FigureScript{f.figure, std::move(s)};
 }
 
+//! The power spectral density of every channel's actual actuator, log–log, from ../spectrum.csv,
+//! with the band edges of metrics.json's spectrum tables.
+std::optional<FigureScript> spectrum_figure(const FigureOptions& o) {
+  if (o.spectrum.empty()) return std::nullopt;
+  std::string s = header("fin_spectrum", "power spectral density of the actual actuators");
+  s += "set datafile separator ','\nset datafile columnheaders\n"
+       "set logscale xy\nset format y '10^{%T}'\nset format x '%g'\nset autoscale xfix\n"
+       "set grid xtics ytics mxtics lc rgb '#dddddd'\n"
+       "set xlabel 'frequency f [Hz]'\n"
+       "set ylabel 'power spectral density [°²/Hz] (log scale)'\n";
+  for (double edge : kSpectrumBandEdgesHz)
+    s += fmt::format(
+        "set arrow from {0}, graph 0 to {0}, graph 1 nohead lc rgb '#555555' dt (6, 4) lw 1.5 "
+        "front\n",
+        gp::number(edge));
+  s += fmt::format("set title {} noenhanced\n",
+                   gp::quote(heading_text(o, "actuator spectra, " + o.spectrum_note)));
+  std::vector<std::string> elements;
+  for (std::size_t i = 0; i < o.spectrum.size(); ++i)
+    elements.push_back(element(
+        fmt::format("'../spectrum.csv' using 1:(column(\"{0}\") > 0 ? column(\"{0}\") : NaN)",
+                    o.spectrum[i].column),
+        fmt::format("with lines lt {} lw 1.5", i == 0 ? 1 : 4), o.spectrum[i].title));
+  elements.push_back(element("NaN", "with lines lc rgb '#555555' dt (6, 4) lw 1.5", "band edges"));
+  s += gp::single_output("fin_spectrum", plot_command(elements));
+  return FigureScript{"fin_spectrum", std::move(s)};
+}
+
 //! Ranges of equal scale (1 m the same length along both axes) for the fixed plot area:
 //! gnuplot code that sets xrange/yrange from the stats of `using` (x:y).
 std::string equal_scale_ranges(std::string_view data, std::string_view using_xy) {
@@ -617,6 +647,18 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
   FigureOptions o = figure_options(scenario);
   for (std::size_t c = 0; c < run.channel_count() && c < 2; ++c)
     if (run.sliding(c)) (c == 0 ? o.band_pitch : o.band_yaw) = run.sliding_spec(c).band;
+  if (spectrum_csv(run).empty()) return o;
+  const sim::SpectrumResult first = run.spectrum(0);
+  o.spectrum_note =
+      fmt::format("Welch: {} Hann segments of {:g} s, Δf = {:.2g} Hz", first.segments,
+                  static_cast<double>(first.segment) * first.sample_period, first.resolution());
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    const sim::ChannelSpec& ch = run.channel(c);
+    std::string title = fmt::format("{} ({})", ch.actuator, ch.name);
+    for (const Fin& f : kFins)
+      if (ch.actuator == f.actual) title = fmt::format("{} {}", f.name, f.symbol);
+    o.spectrum.push_back({spectrum_column(ch), title});
+  }
   return o;
 }
 
@@ -699,6 +741,7 @@ std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns
   figures.push_back(time_figure(
       plan, "attitude", "roll and pitch angles", heading_text(o, "roll and pitch"), "angle [°]",
       "set xzeroaxis lt -1 lw 0.5\n", {{"phi", kLine, "roll φ"}, {"theta", kLine, "pitch θ"}}));
+  figures.push_back(spectrum_figure(o));
   figures.push_back(summary_figure(plan, o));
   scripts.push_back({"common", common_script(plan, o), false});
   for (auto& f : figures)

@@ -4,6 +4,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "afsmc_io/text_format.hpp"
@@ -31,6 +33,9 @@ std::string unit_in_name(std::string_view unit) {
     } else if (unit.substr(i).starts_with("²")) {
       out += '2';
       i += std::string_view("²").size();
+    } else if (unit.substr(i).starts_with("Hz")) {  // lower case, as in f_hz
+      out += "hz";
+      i += 2;
     } else if (unit[i] == '/') {
       out += "_per_";
       ++i;
@@ -144,6 +149,54 @@ SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::Sliding
   return f;
 }
 
+std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
+                                         const sim::SpectrumResult& p) {
+  const std::string u = actuator_unit(channel);
+  const double us = channel.actuator_unit == "rad" ? kDeg : 1.0;
+  const bool has = p.segments > 0;
+  const double nan = std::nan("");
+  std::vector<MetricField> f;
+  const auto add = [&](std::string base, double value, const std::string& unit,
+                       std::string meaning) {
+    std::string name = base;
+    if (!unit.empty()) name += "_" + unit_in_name(unit);
+    f.push_back({std::move(name), std::move(base), value, unit, std::move(meaning)});
+  };
+  const std::string u2 = u + "²";
+  add("segment", has ? static_cast<double>(p.segment) * p.sample_period : nan, "s",
+      "length of Welch's segments (Hann window, half overlap, mean removed)");
+  add("segments", static_cast<double>(p.segments), "", "segments averaged (0: run too short)");
+  add("resolution", has ? p.resolution() : nan, "Hz", "bin spacing Δf = 1/segment");
+  const auto num = [](double hz) {  // 0.1 → "0p1": no dot in a name
+    std::string s = fmt::format("{:g}", hz);
+    std::replace(s.begin(), s.end(), '.', 'p');
+    return s;
+  };
+  const auto& e = kSpectrumBandEdgesHz;
+  const double inf = std::numeric_limits<double>::infinity();
+  add(fmt::format("power_below_{}hz", num(e.front())), p.band_power(0.0, e.front()) * us * us, u2,
+      fmt::format("actuator power below {:g} Hz (each segment's mean excluded)", e.front()));
+  for (std::size_t i = 0; i + 1 < e.size(); ++i)
+    add(fmt::format("power_{}_to_{}hz", num(e[i]), num(e[i + 1])),
+        p.band_power(e[i], e[i + 1]) * us * us, u2,
+        fmt::format("actuator power from {:g} to {:g} Hz", e[i], e[i + 1]));
+  add(fmt::format("power_above_{}hz", num(e.back())), p.band_power(e.back(), inf) * us * us, u2,
+      fmt::format("actuator power above {:g} Hz, up to the Nyquist frequency 1/(2·Ts)", e.back()));
+  const double total = p.band_power(0.0, inf);
+  add("rms", std::sqrt(total) * us, u, "√(Σ P_k·Δf): rms of the actuator about its mean");
+  add("fraction_above_1hz", has && total > 0.0 ? p.band_power(1.0, inf) / total : nan, "",
+      "of that power, the fraction above 1 Hz");
+  double peak = nan;
+  if (has) {
+    std::size_t best = 1;
+    for (std::size_t k = 1; k < p.bins(); ++k)
+      if (p.psd[k] > p.psd[best]) best = k;
+    peak = p.frequency(best);
+  }
+  add("peak_frequency", peak, "Hz", "frequency of the largest density (above 0 Hz)");
+  return f;
+}
+
 std::string metric_fields_markdown(const std::vector<sim::ChannelSpec>& channels) {
   std::vector<std::vector<MetricField>> fields;
   fields.reserve(channels.size());
@@ -163,6 +216,17 @@ std::string sliding_fields_markdown(const std::vector<sim::ChannelSpec>& channel
       m.name = "lyapunov." + m.name;
     f.sliding.insert(f.sliding.end(), f.lyapunov.begin(), f.lyapunov.end());
     fields.push_back(std::move(f.sliding));
+  }
+  return fields_markdown(channels, fields);
+}
+
+std::string spectrum_fields_markdown(const std::vector<sim::ChannelSpec>& channels) {
+  std::vector<std::vector<MetricField>> fields;
+  for (const sim::ChannelSpec& c : channels) {
+    std::vector<MetricField> f = spectrum_fields(c, {});
+    for (MetricField& m : f)
+      m.name = "spectrum." + m.name;
+    fields.push_back(std::move(f));
   }
   return fields_markdown(channels, fields);
 }

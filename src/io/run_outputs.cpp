@@ -80,6 +80,10 @@ void channel_json(std::string& out, const sim::Run& run, std::size_t c) {
       j.number(x.name, x.value);
     j.end_object();
   }
+  j.begin_object("spectrum");
+  for (const MetricField& x : spectrum_fields(run.channel(c), run.spectrum(c)))
+    j.number(x.name, x.value);
+  j.end_object();
   out += "\n  }";
 }
 
@@ -95,6 +99,35 @@ std::string trajectory_csv(const Trajectory& trajectory) {
   for (std::size_t r = 0; r < trajectory.rows(); ++r) {
     for (std::size_t c = 0; c < trajectory.columns(); ++c)
       values[c] = trajectory.at(r, c);
+    out.append(line.data(), write_csv_line(line.data(), values));
+  }
+  return out;
+}
+
+std::string spectrum_column(const sim::ChannelSpec& channel) {
+  return fmt::format("psd_{}_{}2_per_hz", channel.actuator, unit_in_name(actuator_unit(channel)));
+}
+
+std::string spectrum_csv(const sim::Run& run) {
+  std::vector<sim::SpectrumResult> spectra;
+  std::string out = "f_hz";
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    spectra.push_back(run.spectrum(c));
+    if (spectra.back().segments == 0 || spectra.back().segment != spectra.front().segment)
+      return {};
+    out += "," + spectrum_column(run.channel(c));
+  }
+  if (spectra.empty()) return {};
+  out += '\n';
+  std::vector<double> values(spectra.size() + 1);
+  std::vector<char> line(csv_line_max(values.size()));
+  for (std::size_t k = 0; k < spectra.front().bins(); ++k) {
+    values[0] = spectra.front().frequency(k);
+    for (std::size_t c = 0; c < spectra.size(); ++c) {
+      const double us = run.channel(c).actuator_unit == "rad" ? rad2deg(1.0) : 1.0;
+      values[c + 1] = spectra[c].psd[k] * us * us;
+      if (!std::isfinite(values[c + 1])) return {};
+    }
     out.append(line.data(), write_csv_line(line.data(), values));
   }
   return out;
@@ -164,6 +197,8 @@ void RunWriter::finish(const sim::Run& run, const Scenario& s) {
   if (background_) background_->finish();
   trajectory_->finish();
   write_file_atomically(dir_ / "scenario.resolved.toml", to_toml(s));
+  if (const std::string spectrum = spectrum_csv(run); !spectrum.empty())
+    write_file_atomically(dir_ / "spectrum.csv", spectrum);
   write_file_atomically(dir_ / "metrics.json", metrics_json(run, s));
 }
 

@@ -30,7 +30,8 @@ outputs = open(sys.argv[1], encoding="utf-8").read()
 scenarios = open(sys.argv[2], encoding="utf-8").read()
 documented = set(re.findall(r"`([A-Za-z0-9_.]+)`", outputs))
 # `sliding.reaching_time_s` documents reaching_time_s inside a channel's sliding object.
-documented |= {n.split(".", 1)[1] for n in documented if n.startswith(("sliding.", "lyapunov."))}
+documented |= {n.split(".", 1)[1] for n in documented
+               if n.startswith(("sliding.", "lyapunov.", "spectrum."))}
 scenario_keys = set(re.findall(r"`([A-Za-z0-9_.]+)`", scenarios))
 
 def header(path):
@@ -62,6 +63,11 @@ def check(names, where, scenario_ok=False):
         missing.append(f"{where}: {n}")
 
 for path in glob.glob("run-*/trajectory.csv"):
+    check(header(path), path)
+spectra = glob.glob("run-*/spectrum.csv")
+if not spectra:
+    missing.append("no run wrote spectrum.csv")
+for path in spectra:
     check(header(path), path)
 for path in glob.glob("run-*/metrics.json"):
     m = json.load(open(path))

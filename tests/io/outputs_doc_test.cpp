@@ -74,4 +74,15 @@ TEST(OutputsDoc, SlidingTableIsTheProgramsOwn) {
   expect_generated("sliding-reference", table);
 }
 
+TEST(OutputsDoc, SpectrumTableIsTheProgramsOwn) {
+  const auto run = paper_nominal();
+  std::vector<afsmc::sim::ChannelSpec> channels;
+  for (std::size_t c = 0; c < run->channel_count(); ++c)
+    channels.push_back(run->channel(c));
+  const std::string table = afsmc::io::spectrum_fields_markdown(channels);
+  ASSERT_NE(table.find("`spectrum.power_above_10hz_deg2`"), std::string::npos) << table;
+  ASSERT_NE(table.find("`spectrum.peak_frequency_hz`"), std::string::npos) << table;
+  expect_generated("spectrum-reference", table);
+}
+
 }  // namespace

@@ -85,7 +85,8 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
 
 INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenarios,
                          ::testing::Values("paper-nominal", "paper-disturbed", "robust-nominal",
-                                           "robust-disturbed", "depth-profile"),
+                                           "robust-disturbed", "depth-profile", "servo-rate",
+                                           "servo-lag"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)

@@ -48,6 +48,9 @@ class Run {
   //! Keeps the whole log in memory (preallocated for max_rows()) and returns it; before the
   //! first step only. For in-process analysis: tests, benchmarks, scripting.
   virtual const Trajectory& record() = 0;
+  //! Keeps (default) or skips the actuator spectra (spectrum()): a campaign that writes no run
+  //! folder skips them. Before the first step only: std::logic_error after.
+  virtual void keep_spectra(bool on) = 0;
   //! The rows kept by record(); empty without it.
   [[nodiscard]] virtual const Trajectory& trajectory() const noexcept = 0;
   //! The columns of a logged row, in order.
@@ -65,6 +68,8 @@ class Run {
   [[nodiscard]] virtual std::optional<SlidingDiagnosticsResult> sliding(
       std::size_t c) const noexcept = 0;
   [[nodiscard]] virtual const SlidingSpec& sliding_spec(std::size_t c) const noexcept = 0;
+  //! The power spectral density of channel c's actual actuator (Welch, over the run so far).
+  [[nodiscard]] virtual SpectrumResult spectrum(std::size_t c) const noexcept = 0;
   //! The intervals during which channel c's reference moves (acceptance windows).
   [[nodiscard]] virtual std::vector<TimeInterval> transitions(std::size_t c) const = 0;
   //! Channel c's law, its parameters and final state (metrics.json).
@@ -97,6 +102,7 @@ class LoopRun final : public Run {
   void run(const std::function<void(double)>& progress) override { loop_.run(progress); }
   void attach(RowSink& sink) override { loop_.attach(sink); }
   const Trajectory& record() override { return loop_.record(); }
+  void keep_spectra(bool on) override { loop_.keep_spectra(on); }
   [[nodiscard]] const Trajectory& trajectory() const noexcept override {
     return loop_.trajectory();
   }
@@ -122,6 +128,9 @@ class LoopRun final : public Run {
   }
   [[nodiscard]] const SlidingSpec& sliding_spec(std::size_t c) const noexcept override {
     return loop_.sliding_spec(c);
+  }
+  [[nodiscard]] SpectrumResult spectrum(std::size_t c) const noexcept override {
+    return loop_.spectrum(c);
   }
   [[nodiscard]] std::vector<TimeInterval> transitions(std::size_t c) const override {
     return afsmc::transitions(loop_.references()[c]);

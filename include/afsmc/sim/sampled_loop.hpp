@@ -25,6 +25,7 @@
 #include "afsmc/sim/run_status.hpp"
 #include "afsmc/sim/sliding_diagnostics.hpp"
 #include "afsmc/sim/trajectory.hpp"
+#include "afsmc/sim/welch_spectrum.hpp"
 
 namespace afsmc::sim {
 
@@ -90,15 +91,16 @@ concept SlidingAutopilot = requires(const A& a, std::size_t c) {
 
 //! The sampled-data loop, written once for every plant (docs/architecture.md). Every control
 //! period Ts, at t_k = k·Ts: the references are evaluated, the plant is measured, the autopilot
-//! computes the command, the channels' metrics are updated with the true outputs and the actual
-//! actuators, and (every log period) a row is logged: t, the plant's columns, the references,
-//! the autopilot's columns. The command is then held (ZOH) over [t_k, t_k + Ts) while the plant
-//! is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and disturbances advancing
-//! every h. After the last step t_N = duration the final sample is logged and the run finishes;
-//! a non-finite state, command or logged value (a row with one is not written: the log ends at the
-//! last finite row), or the plant's own divergence check, stops it. Logged rows go to the sinks
-//! attached (attach, record): the loop itself keeps no log, so its memory does not grow with the
-//! run. step() allocates nothing (but for the reason of a divergence).
+//! computes the command, the channels' metrics and actuator spectra are updated with the true
+//! outputs and the actual actuators, and (every log period) a row is logged: t, the plant's
+//! columns, the references, the autopilot's columns. The command is then held (ZOH) over [t_k, t_k
+//! + Ts) while the plant is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and
+//! disturbances advancing every h. After the last step t_N = duration the final sample is logged
+//! and the run finishes; a non-finite state, command or logged value (a row with one is not
+//! written: the log ends at the last finite row), or the plant's own divergence check, stops it.
+//! Logged rows go to the sinks attached (attach, record): the loop itself keeps no log, so its
+//! memory does not grow with the run. step() allocates nothing (but for the reason of a
+//! divergence).
 template <Plant P, Autopilot<P> A>
 class SampledLoop {
  public:
@@ -113,7 +115,8 @@ class SampledLoop {
         references_(std::move(references)),
         timing_(timing),
         x_(plant_.initial_state()),
-        metrics_(make_metrics()) {
+        metrics_(make_metrics()),
+        spectra_(make_spectra()) {
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c) {
         sliding_specs_[c] = autopilot_.sliding_spec(c);
@@ -147,6 +150,14 @@ class SampledLoop {
     return recorded_;
   }
 
+  //! Whether the actuator spectra are kept (on by default; 6–8 % of a run's time, bench_core
+  //! BM_WelchSpectrum200s). Off, spectrum() has no segments. Before the first step only
+  //! (std::logic_error after).
+  void keep_spectra(bool on) {
+    if (k_ != 0) throw std::logic_error("SampledLoop::keep_spectra: the run has started");
+    spectra_on_ = on;
+  }
+
   //! The column names of a logged row: t, the plant's, the references, the autopilot's.
   [[nodiscard]] std::span<const std::string> columns() const noexcept { return names_; }
   //! The most rows a run logs (every log period and the final sample).
@@ -171,8 +182,11 @@ class SampledLoop {
       if (const char* column = log(t, command, r))
         return stop(t, std::string(column) + " is not finite");
     }
-    for (std::size_t c = 0; c < C; ++c)
-      metrics_[c].update(t, timing_.Ts, plant_.output(x_, c), r[c].value, plant_.actuator(c));
+    for (std::size_t c = 0; c < C; ++c) {
+      const double u = plant_.actuator(c);
+      metrics_[c].update(t, timing_.Ts, plant_.output(x_, c), r[c].value, u);
+      if (spectra_on_) spectra_[c].update(u);
+    }
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c)
         sliding_[c]->update(t, timing_.Ts, autopilot_.sliding(c));
@@ -224,11 +238,23 @@ class SampledLoop {
   [[nodiscard]] const SlidingSpec& sliding_spec(std::size_t c) const noexcept {
     return sliding_specs_[c];
   }
+  //! The power spectral density of channel c's actual actuator over the run so far (Welch).
+  [[nodiscard]] SpectrumResult spectrum(std::size_t c) const noexcept {
+    return spectra_[c].result();
+  }
 
  private:
   [[nodiscard]] std::array<ChannelMetrics, C> make_metrics() const {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
       return std::array<ChannelMetrics, C>{ChannelMetrics(metrics_config(I))...};
+    }
+    (std::make_index_sequence<C>{});
+  }
+
+  [[nodiscard]] std::array<WelchSpectrum, C> make_spectra() const {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return std::array<WelchSpectrum, C>{
+          ((void)I, WelchSpectrum(timing_.Ts, timing_.steps + 1))...};
     }
     (std::make_index_sequence<C>{});
   }
@@ -279,6 +305,7 @@ class SampledLoop {
   LoopTiming timing_;
   State x_;
   std::array<ChannelMetrics, C> metrics_;
+  std::array<WelchSpectrum, C> spectra_;
   std::array<std::optional<SlidingDiagnostics>, C> sliding_;
   std::array<SlidingSpec, C> sliding_specs_;
   boost::numeric::odeint::runge_kutta4<State, double, State, double,
@@ -292,6 +319,7 @@ class SampledLoop {
   std::int64_t rows_ = 0;
   Trajectory recorded_;
   bool recording_ = false;
+  bool spectra_on_ = true;
 };
 
 }  // namespace afsmc::sim

@@ -38,11 +38,19 @@ struct FigureOptions {
   //! ½Φ² on the Lyapunov figure; NaN: not drawn.
   double band_pitch = std::numeric_limits<double>::quiet_NaN();
   double band_yaw = std::numeric_limits<double>::quiet_NaN();
+  //! The curves of the actuator spectrum figure, read from ../spectrum.csv: its column, and the
+  //! title of the curve; none: no spectrum figure. With what the segments were, in words.
+  struct SpectrumCurve {
+    std::string column;  //!< e.g. "psd_delta_s_deg2_per_hz"
+    std::string title;   //!< e.g. "stern planes δ_s"
+  };
+  std::vector<SpectrumCurve> spectrum;
+  std::string spectrum_note;  //!< e.g. "Welch, 18 Hann segments of 20.48 s, Δf = 0.049 Hz"
 };
 
 //! The options of a run of `scenario`: its name, its fin limit and its two references, in words.
 [[nodiscard]] FigureOptions figure_options(const Scenario& scenario);
-//! The same with the sliding bands of the assembled `run` of it.
+//! The same with the sliding bands and the actuator spectra of the assembled `run` of it.
 [[nodiscard]] FigureOptions figure_options(const Scenario& scenario, const sim::Run& run);
 
 //! A reference as a title states it, in the channel's units: "10 m", "step 0 → 30° at t = 20 s",
@@ -56,7 +64,8 @@ struct FigureOptions {
 //! allow, in this order: depth, heading, stern_planes, rudders (the whole run above a zoomed
 //! window of options.zoom_s where the fin varies most; the ±limit lines; the command drawn only
 //! where it differs from the actual), plan_view (north–east, equal scales), trajectory_3d,
-//! current, sliding, adaptive_gains (κ̂), singletons_pitch, singletons_yaw (b̂_k), attitude, and
+//! current, sliding, lyapunov, adaptive_gains (κ̂), singletons_pitch, singletons_yaw (b̂_k),
+//! attitude, fin_spectrum (from ../spectrum.csv, when options.spectrum names curves) and
 //! summary (2×3 panels: depth, heading, stern planes, rudders, sliding variables, κ̂ or the
 //! attitude). A curve whose columns are missing is left out; a figure with no curve left (or
 //! without the time column "t", except the paths) is skipped; no figure at all: empty.

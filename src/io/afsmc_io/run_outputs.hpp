@@ -19,6 +19,14 @@ namespace afsmc::io {
 //! values, outer loop), its unit and metrics.
 [[nodiscard]] std::string metrics_json(const sim::Run& run, const Scenario& scenario);
 
+//! spectrum.csv: the frequency f_hz of each bin, then per channel the density of its actual
+//! actuator (sim::Run::spectrum), psd_ACTUATOR_UNIT2_per_hz (degrees for radians). Empty (no
+//! file) when a channel has no spectrum, the channels' segments differ, or a value is not
+//! finite.
+[[nodiscard]] std::string spectrum_csv(const sim::Run& run);
+//! The column of spectrum.csv that holds `channel`'s density, e.g. "psd_delta_s_deg2_per_hz".
+[[nodiscard]] std::string spectrum_column(const sim::ChannelSpec& channel);
+
 class CsvWriter;
 }  // namespace afsmc::io
 namespace afsmc::sim {
@@ -44,7 +52,8 @@ class RunWriter {
   RunWriter& operator=(RunWriter&&) noexcept;
   ~RunWriter();
 
-  //! After the run: completes trajectory.csv, writes metrics.json and scenario.resolved.toml.
+  //! After the run: completes trajectory.csv, writes spectrum.csv (when there is one),
+  //! metrics.json and scenario.resolved.toml.
   //! std::runtime_error naming a file it could not write (e.g. the disk is full).
   void finish(const sim::Run& run, const Scenario& scenario);
 
