@@ -22,6 +22,7 @@
 #include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/sweep_outputs.hpp"
+#include "print_error.hpp"
 #include "process_group.hpp"
 
 namespace afsmc::app {
@@ -237,8 +238,7 @@ int run_campaign_command(const CampaignCommand& command) {
       try {
         results = io::CampaignResults::decode(all);
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return kFailure;
+        return print_error(e, kFailure);
       }
     }
   }
@@ -268,8 +268,7 @@ int run_campaign_command(const CampaignCommand& command) {
         execution.wall_time_s, threads, threads == 1 ? "" : "s", group.size(),
         group.size() == 1 ? "" : "es", out.string().c_str());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kFailure;
+    return print_error(e, kFailure);
   }
   return interrupted ? kInterrupted : kOk;
 }
@@ -289,11 +288,9 @@ int run_sweep_command(const SweepCommand& command) {
     for (const auto& [spec, options] : command.controllers)
       campaigns.push_back(std::make_unique<io::Campaign>(options));
   } catch (const io::CampaignError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
+    return print_error(e, kBadInput);
   } catch (const io::ScenarioError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
+    return print_error(e, kBadInput);
   }
   const fs::path out =
       command.out.empty()
@@ -303,11 +300,9 @@ int run_sweep_command(const SweepCommand& command) {
   try {
     folder = std::make_unique<io::OutputFolder>(out);
   } catch (const io::OutputFolderBusy& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
+    return print_error(e, kBadInput);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kFailure;
+    return print_error(e, kFailure);
   }
   const fs::path staging = io::OutputFolder::staging_for(out);
   const int threads =
@@ -353,8 +348,7 @@ int run_sweep_command(const SweepCommand& command) {
         threads == 1 ? "" : "s", g_interrupted.load() ? " (interrupted)" : "",
         out.string().c_str());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kFailure;
+    return print_error(e, kFailure);
   }
   return g_interrupted.load() ? kInterrupted : kOk;
 }

@@ -38,12 +38,14 @@
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
 #include "campaign_command.hpp"
+#include "print_error.hpp"
 
 namespace afsmc::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
+using afsmc::app::print_error;
 using afsmc::sim::RunStatus;
 
 constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3;
@@ -469,8 +471,7 @@ int run_command_line(int argc, char** argv) {
         sweep_args.controllers.emplace_back(spec, std::move(o));
       }
     } catch (const io::ScenarioError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return kBadInput;
+      return print_error(e, kBadInput);
     }
     return app::run_sweep_command(sweep_args);
   }
@@ -542,14 +543,11 @@ int run_command_line(int argc, char** argv) {
       return exit_status(runs);
     }
   } catch (const io::ScenarioError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
+    return print_error(e, kBadInput);
   } catch (const io::OutputFolderBusy& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kBadInput;
+    return print_error(e, kBadInput);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return kFailure;
+    return print_error(e, kFailure);
   }
   return kFailure;
 }

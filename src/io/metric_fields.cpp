@@ -13,7 +13,17 @@
 namespace afsmc::io {
 
 namespace {
+
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+//! Appends the field `base` (named with its unit as it goes into a name).
+void add_field(std::vector<MetricField>& to, std::string base, double value,
+               const std::string& unit, std::string meaning) {
+  std::string name = base;
+  if (!unit.empty()) name += "_" + unit_in_name(unit);
+  to.push_back({std::move(name), std::move(base), value, unit, std::move(meaning)});
+}
+
 }  // namespace
 
 std::string output_unit(const sim::ChannelSpec& channel) {
@@ -51,30 +61,26 @@ std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
   const std::string y = output_unit(channel), u = actuator_unit(channel);
   const double ys = channel.angle ? kDeg : 1.0, us = channel.actuator_unit == "rad" ? kDeg : 1.0;
   std::vector<MetricField> f;
-  const auto add = [&](std::string base, double value, const std::string& unit,
-                       std::string meaning) {
-    std::string name = base;
-    if (!unit.empty()) name += "_" + unit_in_name(unit);
-    f.push_back({std::move(name), std::move(base), value, unit, std::move(meaning)});
-  };
-  add("iae", m.iae * ys, y + "·s", "∫|e|dt, e = reference − output");
-  add("itae", m.itae * ys, y + "·s²", "∫t|e|dt");
-  add("overshoot", m.overshoot * 100.0, "percent",
-      "largest excursion beyond the final reference, in % of the step");
-  add("rise_time", m.rise_time, "s", "from 10 % to 90 % of the step (NaN: 90 % never reached)");
-  add("settling_time", m.settling_time, "s",
-      "from then on |e| stays within 2 % of the step (NaN: never settled)");
-  add("steady_state_error", m.steady_state_error * ys, y,
-      "mean of e over the last 10 % of the run");
-  add("steady_state_abs_error", m.steady_state_abs_error * ys, y,
-      "largest |e| over the last 10 % of the run");
-  add("control_effort", m.control_effort * us * us, u + "²·s", "∫a²dt of the actual actuator a");
-  add("actuator_variation", m.total_variation_rate * us, u + "/s",
-      "Σ|a_k − a_(k−1)| / elapsed time: how fast the actuator moves on average");
-  add("high_frequency_power", m.high_frequency_power * us * us, u + "²",
-      "power of the actuator signal above 1 Hz (chattering index)");
-  add("saturation_fraction", m.saturation_fraction, "",
-      "fraction of the time with the actuator at its limit");
+  add_field(f, "iae", m.iae * ys, y + "·s", "∫|e|dt, e = reference − output");
+  add_field(f, "itae", m.itae * ys, y + "·s²", "∫t|e|dt");
+  add_field(f, "overshoot", m.overshoot * 100.0, "percent",
+            "largest excursion beyond the final reference, in % of the step");
+  add_field(f, "rise_time", m.rise_time, "s",
+            "from 10 % to 90 % of the step (NaN: 90 % never reached)");
+  add_field(f, "settling_time", m.settling_time, "s",
+            "from then on |e| stays within 2 % of the step (NaN: never settled)");
+  add_field(f, "steady_state_error", m.steady_state_error * ys, y,
+            "mean of e over the last 10 % of the run");
+  add_field(f, "steady_state_abs_error", m.steady_state_abs_error * ys, y,
+            "largest |e| over the last 10 % of the run");
+  add_field(f, "control_effort", m.control_effort * us * us, u + "²·s",
+            "∫a²dt of the actual actuator a");
+  add_field(f, "actuator_variation", m.total_variation_rate * us, u + "/s",
+            "Σ|a_k − a_(k−1)| / elapsed time: how fast the actuator moves on average");
+  add_field(f, "high_frequency_power", m.high_frequency_power * us * us, u + "²",
+            "power of the actuator signal above 1 Hz (chattering index)");
+  add_field(f, "saturation_fraction", m.saturation_fraction, "",
+            "fraction of the time with the actuator at its limit");
   return f;
 }
 
@@ -119,33 +125,32 @@ SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::Sliding
   const std::string u = actuator_unit(channel);
   const double us = channel.actuator_unit == "rad" ? kDeg : 1.0;
   SlidingFields f;
-  const auto add = [](std::vector<MetricField>& to, std::string base, double value,
-                      const std::string& unit, std::string meaning) {
-    std::string name = base;
-    if (!unit.empty()) name += "_" + unit_in_name(unit);
-    to.push_back({std::move(name), std::move(base), value, unit, std::move(meaning)});
-  };
-  add(f.sliding, "band", d.band, spec.unit,
+  add_field(
+      f.sliding, "band", d.band, spec.unit,
       "Φ: |s| ≤ Φ counts as sliding (the law's boundary layer, else its dead zone, else 0.05)");
-  add(f.sliding, "reaching_time", d.reaching_time, "s", "first time |s| ≤ Φ (NaN: never reached)");
-  add(f.sliding, "fraction_in_band", d.fraction_in_band, "",
-      "of the time after reaching, the fraction with |s| ≤ Φ");
-  add(f.sliding, "saturated_fraction", d.saturated_fraction, "",
+  add_field(f.sliding, "reaching_time", d.reaching_time, "s",
+            "first time |s| ≤ Φ (NaN: never reached)");
+  add_field(f.sliding, "fraction_in_band", d.fraction_in_band, "",
+            "of the time after reaching, the fraction with |s| ≤ Φ");
+  add_field(
+      f.sliding, "saturated_fraction", d.saturated_fraction, "",
       "fraction of the control periods whose command was cut to the actuator limit (where the "
       "Lyapunov argument of Eqs. (57)–(58) does not apply)");
   const std::string v = squared(spec.unit);
-  add(f.lyapunov, "v_final", d.v_final, v,
-      "V_s = ½s², the measurable part of Eq. (57), at the end");
-  add(f.lyapunov, "v_max_after_reaching", d.v_max_after_reaching, v,
-      "largest V_s after reaching the band");
-  add(f.lyapunov, "v_increase_fraction", d.v_increase_fraction, "",
-      "fraction of the control periods in which V_s rose");
-  add(f.lyapunov, "v_increase_fraction_outside_band", d.v_increase_fraction_outside_band, "",
+  add_field(f.lyapunov, "v_final", d.v_final, v,
+            "V_s = ½s², the measurable part of Eq. (57), at the end");
+  add_field(f.lyapunov, "v_max_after_reaching", d.v_max_after_reaching, v,
+            "largest V_s after reaching the band");
+  add_field(f.lyapunov, "v_increase_fraction", d.v_increase_fraction, "",
+            "fraction of the control periods in which V_s rose");
+  add_field(
+      f.lyapunov, "v_increase_fraction_outside_band", d.v_increase_fraction_outside_band, "",
       "the same, of the periods that began with |s| > Φ (the reaching condition s·ṡ < 0 should "
       "hold there)");
-  add(f.lyapunov, "kappa_final", d.kappa_final * us, u, "κ̂ at the end (adaptive laws; else NaN)");
-  add(f.lyapunov, "kappa_growth_rate", d.kappa_growth_rate * us, u + "/s",
-      "mean dκ̂/dt over the last 10 % of the run (adaptive laws; else NaN)");
+  add_field(f.lyapunov, "kappa_final", d.kappa_final * us, u,
+            "κ̂ at the end (adaptive laws; else NaN)");
+  add_field(f.lyapunov, "kappa_growth_rate", d.kappa_growth_rate * us, u + "/s",
+            "mean dκ̂/dt over the last 10 % of the run (adaptive laws; else NaN)");
   return f;
 }
 
@@ -156,17 +161,12 @@ std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
   const bool has = p.segments > 0;
   const double nan = std::nan("");
   std::vector<MetricField> f;
-  const auto add = [&](std::string base, double value, const std::string& unit,
-                       std::string meaning) {
-    std::string name = base;
-    if (!unit.empty()) name += "_" + unit_in_name(unit);
-    f.push_back({std::move(name), std::move(base), value, unit, std::move(meaning)});
-  };
   const std::string u2 = u + "²";
-  add("segment", has ? static_cast<double>(p.segment) * p.sample_period : nan, "s",
-      "length of Welch's segments (Hann window, half overlap, mean removed)");
-  add("segments", static_cast<double>(p.segments), "", "segments averaged (0: run too short)");
-  add("resolution", has ? p.resolution() : nan, "Hz", "bin spacing Δf = 1/segment");
+  add_field(f, "segment", has ? static_cast<double>(p.segment) * p.sample_period : nan, "s",
+            "length of Welch's segments (Hann window, half overlap, mean removed)");
+  add_field(f, "segments", static_cast<double>(p.segments), "",
+            "segments averaged (0: run too short)");
+  add_field(f, "resolution", has ? p.resolution() : nan, "Hz", "bin spacing Δf = 1/segment");
   const auto num = [](double hz) {  // 0.1 → "0p1": no dot in a name
     std::string s = fmt::format("{:g}", hz);
     std::replace(s.begin(), s.end(), '.', 'p');
@@ -174,18 +174,20 @@ std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
   };
   const auto& e = kSpectrumBandEdgesHz;
   const double inf = std::numeric_limits<double>::infinity();
-  add(fmt::format("power_below_{}hz", num(e.front())), p.band_power(0.0, e.front()) * us * us, u2,
-      fmt::format("actuator power below {:g} Hz (each segment's mean excluded)", e.front()));
+  add_field(f, fmt::format("power_below_{}hz", num(e.front())),
+            p.band_power(0.0, e.front()) * us * us, u2,
+            fmt::format("actuator power below {:g} Hz (each segment's mean excluded)", e.front()));
   for (std::size_t i = 0; i + 1 < e.size(); ++i)
-    add(fmt::format("power_{}_to_{}hz", num(e[i]), num(e[i + 1])),
-        p.band_power(e[i], e[i + 1]) * us * us, u2,
-        fmt::format("actuator power from {:g} to {:g} Hz", e[i], e[i + 1]));
-  add(fmt::format("power_above_{}hz", num(e.back())), p.band_power(e.back(), inf) * us * us, u2,
+    add_field(f, fmt::format("power_{}_to_{}hz", num(e[i]), num(e[i + 1])),
+              p.band_power(e[i], e[i + 1]) * us * us, u2,
+              fmt::format("actuator power from {:g} to {:g} Hz", e[i], e[i + 1]));
+  add_field(
+      f, fmt::format("power_above_{}hz", num(e.back())), p.band_power(e.back(), inf) * us * us, u2,
       fmt::format("actuator power above {:g} Hz, up to the Nyquist frequency 1/(2·Ts)", e.back()));
   const double total = p.band_power(0.0, inf);
-  add("rms", std::sqrt(total) * us, u, "√(Σ P_k·Δf): rms of the actuator about its mean");
-  add("fraction_above_1hz", has && total > 0.0 ? p.band_power(1.0, inf) / total : nan, "",
-      "of that power, the fraction above 1 Hz");
+  add_field(f, "rms", std::sqrt(total) * us, u, "√(Σ P_k·Δf): rms of the actuator about its mean");
+  add_field(f, "fraction_above_1hz", has && total > 0.0 ? p.band_power(1.0, inf) / total : nan, "",
+            "of that power, the fraction above 1 Hz");
   double peak = nan;
   if (has) {
     std::size_t best = 1;
@@ -193,7 +195,7 @@ std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
       if (p.psd[k] > p.psd[best]) best = k;
     peak = p.frequency(best);
   }
-  add("peak_frequency", peak, "Hz", "frequency of the largest density (above 0 Hz)");
+  add_field(f, "peak_frequency", peak, "Hz", "frequency of the largest density (above 0 Hz)");
   return f;
 }
 
