@@ -160,9 +160,8 @@ std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const auto data = std::filesystem::relative(entries[i].run_dir / "spectrum.csv", figures_dir);
       elements.push_back(fmt::format(
-          "{} using 1:(column(\"{}\") > 0 ? column(\"{}\") : NaN) with lines lt {} lw 1.5 "
-          "title {}",
-          gp::quote(data.string()), column, column, i + 1, gp::quote(entries[i].controller)));
+          R"({0} using 1:(column("{1}") > 0 ? column("{1}") : NaN) with lines lt {2} lw 1.5 title {3})",
+          gp::quote(data.string()), column, i + 1, gp::quote(entries[i].controller)));
     }
     body += fmt::format("  plot {}\n", fmt::join(elements, ", "));
   }

@@ -428,7 +428,7 @@ std::optional<FigureScript> spectrum_figure(const FigureOptions& o) {
   std::vector<std::string> elements;
   for (std::size_t i = 0; i < o.spectrum.size(); ++i)
     elements.push_back(element(
-        fmt::format("'../spectrum.csv' using 1:(column(\"{0}\") > 0 ? column(\"{0}\") : NaN)",
+        fmt::format(R"('../spectrum.csv' using 1:(column("{0}") > 0 ? column("{0}") : NaN))",
                     o.spectrum[i].column),
         fmt::format("with lines lt {} lw 1.5", i == 0 ? 1 : 4), o.spectrum[i].title));
   elements.push_back(element("NaN", "with lines lc rgb '#555555' dt (6, 4) lw 1.5", "band edges"));

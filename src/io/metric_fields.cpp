@@ -155,7 +155,8 @@ SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::Sliding
 }
 
 std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
-                                         const sim::SpectrumResult& p) {
+                                         const sim::SpectrumResult& spectrum) {
+  const sim::SpectrumResult& p = spectrum;
   const std::string u = actuator_unit(channel);
   const double us = channel.actuator_unit == "rad" ? kDeg : 1.0;
   const bool has = p.segments > 0;
