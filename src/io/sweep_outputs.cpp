@@ -42,12 +42,31 @@ double flown_rate(const SweepCell& c) {
   return c.finished + c.diverged > 0 ? rate(c) : kNaN;
 }
 
-// A sweep metric in words, with its unit as printed.
+// A sweep metric in words: its name (for a plain-text title) and its formula with the unit as
+// printed (for an enhanced-text label).
+struct MetricWords {
+  const char* metric;
+  const char* words;
+  const char* formula;
+};
+constexpr MetricWords kMetricWords[] = {
+    {"depth_iae_m_s", "depth IAE", "∫|z_d − z| dt [m·s]"},
+    {"heading_iae_deg_s", "heading IAE", "∫|ψ_d − ψ| dt [°·s]"},
+    {"depth_actuator_variation_deg_per_s", "stern-plane variation", "Σ|Δδ_s|/T [°/s]"},
+    {"heading_actuator_variation_deg_per_s", "rudder variation", "Σ|Δδ_r|/T [°/s]"},
+};
+
+// "depth IAE" (the metric's name if it has no words).
+std::string metric_short(const std::string& name) {
+  for (const MetricWords& w : kMetricWords)
+    if (name == w.metric) return w.words;
+  return name;
+}
+
+// "depth IAE ∫|z_d − z| dt [m·s]".
 std::string metric_words(const std::string& name) {
-  if (name == "depth_iae_m_s") return "depth IAE ∫|z_d − z| dt [m·s]";
-  if (name == "heading_iae_deg_s") return "heading IAE ∫|ψ_d − ψ| dt [°·s]";
-  if (name == "depth_actuator_variation_deg_per_s") return "stern-plane variation Σ|Δδ_s|/T [°/s]";
-  if (name == "heading_actuator_variation_deg_per_s") return "rudder variation Σ|Δδ_r|/T [°/s]";
+  for (const MetricWords& w : kMetricWords)
+    if (name == w.metric) return fmt::format("{} {}", w.words, w.formula);
   return name;
 }
 
@@ -287,12 +306,16 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
                             gp::number(c.means[m]));
       data += "EOD\n";
       const std::string title = gp::quote(entries[k].controller);
-      rate_plot +=
-          fmt::format("{}$c{} using 1:2 with linespoints pt 7 ps 0.8 lt {} title {} noenhanced",
-                      k ? ", " : "", k, k + 1, title);
-      metric_plot +=
-          fmt::format("{}$c{} using 1:3 with linespoints pt 7 ps 0.8 lt {} title {} noenhanced",
-                      k ? ", " : "", k, k + 1, title);
+      // Wider lines and larger points first, so that equal curves (every controller passing
+      // everywhere) stay visible one over the other.
+      const std::string style = fmt::format(
+          "lt {} lw {} pt {} ps {}", k + 1,
+          gp::number(std::max(1.0, 3.5 - 1.25 * static_cast<double>(k))), k % 2 == 0 ? 7 : 6,
+          gp::number(std::max(0.6, 1.4 - 0.4 * static_cast<double>(k))));
+      rate_plot += fmt::format("{}$c{} using 1:2 with linespoints {} title {} noenhanced",
+                               k ? ", " : "", k, style, title);
+      metric_plot += fmt::format("{}$c{} using 1:3 with linespoints {} title {} noenhanced",
+                                 k ? ", " : "", k, style, title);
     }
     std::string s = fmt::format(
         "# afsmc sweep figure 'pass_rate': pass rate and {} against {}.\nreset\nload "
@@ -300,12 +323,13 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
         metric, key1, data);
     const std::string body = fmt::format(
         "  set multiplot layout 2,1 title {} noenhanced font ',14'\n"
-        "  set key bottom right box opaque\n  set xlabel {} noenhanced\n"
+        "  # one key, above the upper panel, outside the data of both (same colours below)\n"
+        "  set key outside top right horizontal noopaque nobox\n  set xlabel {} noenhanced\n"
         "  set ylabel 'pass rate [%]'\n  set yrange [-5:105]\n  plot {}\n"
-        "  set key top right box opaque\n"
+        "  unset key\n"
         "  set ylabel {}\n  set yrange [*:*]\n  plot {}\n  unset multiplot\n",
         gp::quote(fmt::format("{}: pass rate and {} over the sweep ({} realization{} per point)",
-                              scenario, metric_words(metric), first.options().realizations,
+                              scenario, metric_short(metric), first.options().realizations,
                               first.options().realizations == 1 ? "" : "s")),
         gp::quote(key1), rate_plot, gp::quote(metric_label), metric_plot);
     s += gp::multi_output("pass_rate", body, 1000, 800);
