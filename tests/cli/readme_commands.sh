@@ -3,8 +3,8 @@
 # typed and exits 0. The ```sh blocks are read from README.md (continuation lines joined) and
 # each command is run by bash in WORKDIR, where build/ is the build tree, scenarios/ the shipped
 # scenarios and scripts/ the project's scripts, so that the README's relative paths hold.
-# `bash scripts/setup.sh` and `bash scripts/test.sh` are what CI itself runs (the test would run itself): only checked to
-# exist.
+# `bash scripts/setup.sh` and `bash scripts/test.sh` are what CI itself runs (the test would run
+# itself): only checked to exist.
 set -uo pipefail
 src="$1"; build="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
