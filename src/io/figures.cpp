@@ -647,8 +647,9 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
   FigureOptions o = figure_options(scenario);
   for (std::size_t c = 0; c < run.channel_count() && c < 2; ++c)
     if (run.sliding(c)) (c == 0 ? o.band_pitch : o.band_yaw) = run.sliding_spec(c).band;
-  if (spectrum_csv(run).empty()) return o;
-  const sim::SpectrumResult first = run.spectrum(0);
+  const std::vector<sim::SpectrumResult> spectra = writable_spectra(run);
+  if (spectra.empty()) return o;
+  const sim::SpectrumResult& first = spectra.front();
   o.spectrum_note =
       fmt::format("Welch: {} Hann segments of {:g} s, Δf = {:.2g} Hz", first.segments,
                   static_cast<double>(first.segment) * first.sample_period, first.resolution());

@@ -34,6 +34,10 @@ std::string actuator_unit(const sim::ChannelSpec& channel) {
   return channel.actuator_unit == "rad" ? "deg" : channel.actuator_unit;
 }
 
+double actuator_scale(const sim::ChannelSpec& channel) {
+  return channel.actuator_unit == "rad" ? kDeg : 1.0;
+}
+
 std::string unit_in_name(std::string_view unit) {
   std::string out;
   for (std::size_t i = 0; i < unit.size();) {
@@ -59,7 +63,7 @@ std::string unit_in_name(std::string_view unit) {
 std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
                                        const ChannelMetricsResult& m) {
   const std::string y = output_unit(channel), u = actuator_unit(channel);
-  const double ys = channel.angle ? kDeg : 1.0, us = channel.actuator_unit == "rad" ? kDeg : 1.0;
+  const double ys = channel.angle ? kDeg : 1.0, us = actuator_scale(channel);
   std::vector<MetricField> f;
   add_field(f, "iae", m.iae * ys, y + "·s", "∫|e|dt, e = reference − output");
   add_field(f, "itae", m.itae * ys, y + "·s²", "∫t|e|dt");
@@ -123,7 +127,7 @@ std::string fields_markdown(const std::vector<sim::ChannelSpec>& channels,
 SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::SlidingSpec& spec,
                              const sim::SlidingDiagnosticsResult& d) {
   const std::string u = actuator_unit(channel);
-  const double us = channel.actuator_unit == "rad" ? kDeg : 1.0;
+  const double us = actuator_scale(channel);
   SlidingFields f;
   add_field(
       f.sliding, "band", d.band, spec.unit,
@@ -158,7 +162,7 @@ std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
                                          const sim::SpectrumResult& spectrum) {
   const sim::SpectrumResult& p = spectrum;
   const std::string u = actuator_unit(channel);
-  const double us = channel.actuator_unit == "rad" ? kDeg : 1.0;
+  const double us = actuator_scale(channel);
   const bool has = p.segments > 0;
   const double nan = std::nan("");
   std::vector<MetricField> f;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "afsmc/math/angle.hpp"
 #include "afsmc/sim/background_sink.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
@@ -108,26 +107,34 @@ std::string spectrum_column(const sim::ChannelSpec& channel) {
   return fmt::format("psd_{}_{}2_per_hz", channel.actuator, unit_in_name(actuator_unit(channel)));
 }
 
-std::string spectrum_csv(const sim::Run& run) {
+std::vector<sim::SpectrumResult> writable_spectra(const sim::Run& run) {
   std::vector<sim::SpectrumResult> spectra;
-  std::string out = "f_hz";
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
-    spectra.push_back(run.spectrum(c));
-    if (spectra.back().segments == 0 || spectra.back().segment != spectra.front().segment)
-      return {};
-    out += "," + spectrum_column(run.channel(c));
+    sim::SpectrumResult p = run.spectrum(c);
+    if (p.segments == 0 || (c > 0 && p.segment != spectra.front().segment)) return {};
+    const double us = actuator_scale(run.channel(c));
+    for (std::size_t k = 0; k < p.bins(); ++k) {
+      p.psd[k] = p.psd[k] * us * us;
+      if (!std::isfinite(p.psd[k])) return {};
+    }
+    spectra.push_back(p);
   }
+  return spectra;
+}
+
+std::string spectrum_csv(const sim::Run& run) {
+  const std::vector<sim::SpectrumResult> spectra = writable_spectra(run);
   if (spectra.empty()) return {};
+  std::string out = "f_hz";
+  for (std::size_t c = 0; c < run.channel_count(); ++c)
+    out += "," + spectrum_column(run.channel(c));
   out += '\n';
   std::vector<double> values(spectra.size() + 1);
   std::vector<char> line(csv_line_max(values.size()));
   for (std::size_t k = 0; k < spectra.front().bins(); ++k) {
     values[0] = spectra.front().frequency(k);
-    for (std::size_t c = 0; c < spectra.size(); ++c) {
-      const double us = run.channel(c).actuator_unit == "rad" ? rad2deg(1.0) : 1.0;
-      values[c + 1] = spectra[c].psd[k] * us * us;
-      if (!std::isfinite(values[c + 1])) return {};
-    }
+    for (std::size_t c = 0; c < spectra.size(); ++c)
+      values[c + 1] = spectra[c].psd[k];
     out.append(line.data(), write_csv_line(line.data(), values));
   }
   return out;
@@ -154,8 +161,7 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
       const ChannelAcceptance& c = a.channels[i];
       // The actuator in the unit metrics.json reports it in (degrees for radians).
       const std::string unit = actuator_unit(run.channel(i));
-      const double actuator =
-          run.channel(i).actuator_unit == "rad" ? rad2deg(c.max_abs_actuator) : c.max_abs_actuator;
+      const double actuator = c.max_abs_actuator * actuator_scale(run.channel(i));
       j.begin_object(c.name);
       j.boolean("passed", c.passed);
       j.text("unit", c.unit);

@@ -16,6 +16,8 @@ namespace afsmc::io {
 [[nodiscard]] std::string output_unit(const sim::ChannelSpec& channel);
 //! The unit its actuator is reported in: degrees for "rad", else its SI unit.
 [[nodiscard]] std::string actuator_unit(const sim::ChannelSpec& channel);
+//! The factor from the actuator's SI unit to the one it is reported in: 180/π for "rad", else 1.
+[[nodiscard]] double actuator_scale(const sim::ChannelSpec& channel);
 //! The unit as it goes into a name: "deg", "m", "N_m", "hz" ("·" → "_", "²" → "2", "/" → "_per_",
 //! "Hz" → "hz").
 [[nodiscard]] std::string unit_in_name(std::string_view unit);

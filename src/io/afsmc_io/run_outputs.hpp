@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "afsmc/scenario.hpp"
 #include "afsmc/sim/run.hpp"
@@ -24,6 +25,9 @@ namespace afsmc::io {
 //! file) when a channel has no spectrum, the channels' segments differ, or a value is not
 //! finite.
 [[nodiscard]] std::string spectrum_csv(const sim::Run& run);
+//! The spectra spectrum.csv holds, one per channel, densities in the reporting unit (°²/Hz for
+//! radians); empty under the same conditions as spectrum_csv.
+[[nodiscard]] std::vector<sim::SpectrumResult> writable_spectra(const sim::Run& run);
 //! The column of spectrum.csv that holds `channel`'s density, e.g. "psd_delta_s_deg2_per_hz".
 [[nodiscard]] std::string spectrum_column(const sim::ChannelSpec& channel);
 
