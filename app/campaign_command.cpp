@@ -275,15 +275,6 @@ int run_campaign_command(const CampaignCommand& command) {
 
 int run_sweep_command(const SweepCommand& command) {
   std::vector<std::unique_ptr<io::Campaign>> campaigns;
-  const auto& metrics = io::sweep_metrics();
-  if (std::find(metrics.begin(), metrics.end(), command.metric) == metrics.end()) {
-    std::string list;
-    for (const std::string& m : metrics)
-      list += (list.empty() ? "" : ", ") + m;
-    std::fprintf(stderr, "error: --metric %s: not one of %s\n", command.metric.c_str(),
-                 list.c_str());
-    return kBadInput;
-  }
   try {
     for (const auto& [spec, options] : command.controllers)
       campaigns.push_back(std::make_unique<io::Campaign>(options));
@@ -291,6 +282,16 @@ int run_sweep_command(const SweepCommand& command) {
     return print_error(e, kBadInput);
   } catch (const io::ScenarioError& e) {
     return print_error(e, kBadInput);
+  }
+  // The heat maps' metric: one the plant's channels report (default: the first one's IAE).
+  const std::vector<std::string> metrics = io::sweep_metrics(*campaigns.front());
+  const std::string metric = command.metric.empty() ? metrics.front() : command.metric;
+  if (std::find(metrics.begin(), metrics.end(), metric) == metrics.end()) {
+    std::string list;
+    for (const std::string& m : metrics)
+      list += (list.empty() ? "" : ", ") + m;
+    std::fprintf(stderr, "error: --metric %s: not one of %s\n", metric.c_str(), list.c_str());
+    return kBadInput;
   }
   const fs::path out =
       command.out.empty()
@@ -334,8 +335,7 @@ int run_sweep_command(const SweepCommand& command) {
     io::write_file_atomically(staging / "envelope.md", md);
     if (command.figures) {
       const io::FigureReport f = io::render_figure_scripts(
-          staging / "figures",
-          io::sweep_figure_scripts(command.scenario_name, entries, command.metric));
+          staging / "figures", io::sweep_figure_scripts(command.scenario_name, entries, metric));
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
     }
     folder->publish();

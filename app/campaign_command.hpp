@@ -34,8 +34,9 @@ struct SweepCommand {
   std::string scenario_name;                                             //!< heads the outputs
   std::vector<std::pair<std::string, io::CampaignOptions>> controllers;  //!< spec, its campaign
   int threads = 0;                                                       //!< as for campaign
-  std::filesystem::path out;             //!< --out; empty: out/sweep-<scenario name>
-  std::string metric = "depth_iae_m_s";  //!< the heat maps' second quantity (sweep_metrics())
+  std::filesystem::path out;  //!< --out; empty: out/sweep-<scenario name>
+  //! The heat maps' second quantity (io::sweep_metrics()); empty: the first channel's IAE.
+  std::string metric;
   bool figures = true;
 };
 

@@ -418,11 +418,11 @@ int run_command_line(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   sweep->add_option("--set", sweep_options.sets, "override a key for every run (repeatable)");
   sweep->add_option("--seed", sweep_options.seed, "campaign seed S, as for campaign");
-  sweep
-      ->add_option("--metric", sweep_args.metric,
-                   "the heat maps' second quantity: depth_iae_m_s, heading_iae_deg_s, "
-                   "depth_actuator_variation_deg_per_s, heading_actuator_variation_deg_per_s")
-      ->capture_default_str();
+  sweep->add_option("--metric", sweep_args.metric,
+                    "the heat maps' second quantity: a channel's IAE or actuator variation as "
+                    "runs.csv names it (default: the first channel's IAE; the REMUS: "
+                    "depth_iae_m_s, heading_iae_deg_s, depth_actuator_variation_deg_per_s, "
+                    "heading_actuator_variation_deg_per_s)");
   sweep->add_option("--out", sweep_args.out,
                     "output directory (default: out/sweep-<scenario name>)");
   sweep->add_flag("--no-figures", sweep_no_figures, "write the data only");

@@ -94,8 +94,13 @@ Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
   const std::string source = options_.scenario_file.string();
   const ReadScenario base = read_scenario(text_, source, options_.sets);  // ScenarioError: exit 2
   base_ = base.scenario;
-  if (assemble(base)->channel_count() != kCampaignChannels)
-    throw CampaignError("campaigns record two channels; this plant has another number");
+  {
+    const std::unique_ptr<sim::Run> run = assemble(base);
+    metrics_ = campaign_metrics(*run);
+    for (std::size_t c = 0; c < run->channel_count(); ++c)
+      channels_.push_back(run->channel(c));
+    columns_.assign(run->column_info().begin(), run->column_info().end());
+  }
   name_ = base_.name.empty() ? options_.scenario_file.stem().string() : base_.name;
   seed_ = options_.seed ? *options_.seed : static_cast<std::uint64_t>(base_.simulation.seed);
   grid_ = EnvelopeGrid::of_run(base_.simulation.duration_s, base_.simulation.log_period_s);
@@ -157,7 +162,7 @@ RunRecord Campaign::run(std::int64_t index) const {
   RunRecord r;
   r.index = index;
   r.seed = run_seed(seed_, realization(index));
-  r.metrics.fill(std::numeric_limits<double>::quiet_NaN());
+  r.metrics.assign(metrics_.size(), std::numeric_limits<double>::quiet_NaN());
   const std::vector<std::string> o = overrides(index, &r.drawn);
   const std::string source = options_.scenario_file.string();
   ReadScenario scenario;
@@ -175,7 +180,10 @@ RunRecord Campaign::run(std::int64_t index) const {
     return r;
   }
   sim::Run& s = *simulation;
-  GridSampler envelope(grid_, {s.channel(0).output, s.channel(1).output});
+  std::vector<std::string> outputs;
+  for (std::size_t c = 0; c < s.channel_count(); ++c)
+    outputs.push_back(s.channel(c).output);
+  GridSampler envelope(grid_, outputs);
   s.attach(envelope);
   std::optional<RunWriter> writer;
   if (!options_.keep_runs_dir.empty())
@@ -191,22 +199,27 @@ RunRecord Campaign::run(std::int64_t index) const {
 
   const Acceptance a = evaluate_acceptance(s);
   r.acceptance_passed = r.outcome == RunOutcome::finished && a.passed();
-  std::size_t m = 0;
-  const auto& names = campaign_metrics();
-  for (std::size_t c = 0; c < kCampaignChannels; ++c) {
-    const std::string prefix = s.channel(c).name + "_";
-    for (const MetricField& f : metric_fields(s.channel(c), s.metrics(c)))
-      if (m < names.size() && names[m].name == prefix + f.name) r.metrics[m++] = f.value;
+  // The metrics in campaign_metrics() order: the channels' reported ones, their final errors,
+  // the final states.
+  std::vector<std::vector<MetricField>> fields;
+  for (std::size_t c = 0; c < s.channel_count(); ++c)
+    fields.push_back(metric_fields(s.channel(c), s.metrics(c)));
+  std::size_t final_state = 0;
+  for (std::size_t m = 0; m < metrics_.size(); ++m) {
+    const CampaignMetric& metric = metrics_[m];
+    if (metric.base == "final_state") {
+      r.metrics[m] = a.finals.at(final_state++).final_value;
+    } else if (metric.base == "final_error") {
+      r.metrics[m] = a.channels.at(static_cast<std::size_t>(metric.channel)).final_error;
+    } else {
+      for (const MetricField& f : fields.at(static_cast<std::size_t>(metric.channel)))
+        if (f.base == metric.base) r.metrics[m] = f.value;
+    }
   }
-  if (m != 2 * kCampaignMetricsPerChannel)
-    throw std::logic_error("campaign metrics do not match the channels' reported metrics");
-  for (std::size_t c = 0; c < kCampaignChannels; ++c)
-    r.metrics[m++] = a.channels[c].final_error;
 
-  if (r.outcome == RunOutcome::finished) {
-    r.envelope_z = envelope.samples(0);
-    r.envelope_psi = envelope.samples(1);
-  }
+  if (r.outcome == RunOutcome::finished)
+    for (std::size_t c = 0; c < s.channel_count(); ++c)
+      r.envelope.push_back(envelope.samples(c));
   if (writer) writer->finish(s, scenario.scenario);
   return r;
 }

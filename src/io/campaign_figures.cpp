@@ -12,6 +12,8 @@
 
 #include "afsmc/reference/reference_config.hpp"
 #include "afsmc/reference/reference_signal.hpp"
+#include "afsmc_io/campaign_outputs.hpp"
+#include "afsmc_io/metric_fields.hpp"
 #include "gnuplot_script.hpp"
 
 namespace afsmc::io {
@@ -40,25 +42,61 @@ std::string printed_unit(std::string_view unit) {
   return out;
 }
 
-Shown shown(std::string_view name, std::string_view unit) {
-  std::string_view base = name;
-  for (const std::string_view prefix : {"depth_", "heading_"})
-    if (base.starts_with(prefix)) base.remove_prefix(prefix.size());
-  const std::string u = printed_unit(unit);
-  if (base.starts_with("iae_")) return {"IAE, ∫|e| dt", u};
-  if (base.starts_with("settling_time")) return {"settling time", u};
-  if (base.starts_with("steady_state_error")) return {"steady-state error", u};
-  if (base.starts_with("actuator_variation")) return {"fin variation Σ|Δδ| / T", u};
-  if (base.starts_with("high_frequency_power")) return {"fin power above 1 Hz", u};
-  if (base.starts_with("saturation_fraction")) return {"time at the fin limit", "%", 100.0};
-  if (base == "final_depth_error_m") return {"final depth error z_d − z", u};
-  if (base == "final_heading_error_deg") return {"final heading error ψ_d − ψ", u};
+//! The words of a plant column (sim::ColumnInfo), or null when the plant names none.
+const sim::ColumnInfo* column_of(const Campaign& campaign, std::string_view name) {
+  for (const sim::ColumnInfo& c : campaign.columns())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+//! What moves the channels: the REMUS's fins, another plant's actuator.
+bool fins(const Campaign& campaign) {
+  return campaign.base().plant == PlantKind::remus100;
+}
+
+Shown shown(const Campaign& campaign, const CampaignMetric& metric) {
+  const std::string& base = metric.base;
+  const std::string u = printed_unit(metric.unit);
+  const std::string actuator = fins(campaign) ? "fin" : "actuator";
+  if (base == "iae") return {"IAE, ∫|e| dt", u};
+  if (base == "settling_time") return {"settling time", u};
+  if (base == "steady_state_error") return {"steady-state error", u};
+  if (base == "actuator_variation")
+    return {fmt::format("{} variation Σ|Δ{}| / T", actuator, fins(campaign) ? "δ" : "u"), u};
+  if (base == "high_frequency_power") return {actuator + " power above 1 Hz", u};
+  if (base == "saturation_fraction")
+    return {fmt::format("time at the {} limit", actuator), "%", 100.0};
+  if (metric.name == "final_depth_error_m") return {"final depth error z_d − z", u};
+  if (metric.name == "final_heading_error_deg") return {"final heading error ψ_d − ψ", u};
+  if (base == "final_error" && metric.channel >= 0) {
+    const sim::ChannelSpec& channel =
+        campaign.channels().at(static_cast<std::size_t>(metric.channel));
+    const sim::ColumnInfo* output = column_of(campaign, channel.output);
+    return {output != nullptr ? fmt::format("final {} error {}_d − {}", output->words,
+                                            output->symbol, output->symbol)
+                              : fmt::format("final {} error, reference − output", channel.name),
+            u};
+  }
+  if (base == "final_state") {
+    const sim::ColumnInfo* column = column_of(campaign, metric.column);
+    return {column != nullptr ? fmt::format("final {} {}", column->words, column->symbol)
+                              : "final " + gp::enhanced_literal(metric.column),
+            u};
+  }
   // A metric added later: its name (shown as written) and unit.
-  return {gp::enhanced_literal(name), u};
+  return {gp::enhanced_literal(metric.name), u};
 }
 
 std::string number(double v) {
   return fmt::format("{:.6g}", v);
+}
+
+//! The smallest of 1, 2 or 5 × 10^k at least `span`.
+double tick_step(double span) {
+  const double decade = std::pow(10.0, std::floor(std::log10(span)));
+  for (const double f : {1.0, 2.0, 5.0})
+    if (f * decade >= span) return f * decade;
+  return 10.0 * decade;
 }
 
 //! One histogram panel: its data block and plot, or nothing when no run has a value.
@@ -67,9 +105,8 @@ struct Panel {
   std::string plot;  // settings + plot command
 };
 
-std::optional<Panel> histogram_panel(std::size_t id, const CampaignMetric& metric,
-                                     std::vector<double> values, std::size_t finished) {
-  const Shown s = shown(metric.name, metric.unit);
+std::optional<Panel> histogram_panel(std::size_t id, const Shown& s, std::vector<double> values,
+                                     std::size_t finished) {
   values.erase(
       std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
       values.end());
@@ -115,6 +152,9 @@ std::optional<Panel> histogram_panel(std::size_t id, const CampaignMetric& metri
       gp::quote(title), gp::quote(fmt::format("{} [{}]", s.label, s.unit)), number(width),
       number(x_lo), number(x_hi),
       number(std::max(1.0, std::ceil(static_cast<double>(most) * 1.18))));
+  // At most about five tick labels, so that long numbers (1e-4 m errors) do not run together.
+  p.plot += constant ? std::string("  set xtics autofreq\n")
+                     : fmt::format("  set xtics {}\n", number(tick_step((x_hi - x_lo) / 5.0)));
   if (constant)
     p.plot += fmt::format("  set label 1 {} at graph 0.5, graph 0.93 center front font ',11'\n",
                           gp::quote(fmt::format("all {} runs: {} {}", n, number(lo), s.unit)));
@@ -124,18 +164,19 @@ std::optional<Panel> histogram_panel(std::size_t id, const CampaignMetric& metri
 }
 
 std::string histogram_script(std::string_view name, std::string_view channel,
-                             const std::string& title, const CampaignResults& results,
+                             const Campaign& campaign, const CampaignResults& results,
                              std::span<const std::size_t> metric_indices) {
+  const std::string& title = campaign.name();
   const std::size_t finished = results.finished_metric(0, nullptr).size();
   std::string data, plots;
   std::vector<std::string> skipped;
   std::size_t panels = 0;
   for (const std::size_t m : metric_indices) {
-    const CampaignMetric& metric = campaign_metrics()[m];
+    const Shown label = shown(campaign, campaign.metrics().at(m));
     std::optional<Panel> p =
-        histogram_panel(panels + 1, metric, results.finished_metric(m, nullptr), finished);
+        histogram_panel(panels + 1, label, results.finished_metric(m, nullptr), finished);
     if (!p) {
-      skipped.push_back(shown(metric.name, metric.unit).label);
+      skipped.push_back(label.label);
       continue;
     }
     ++panels;
@@ -246,11 +287,25 @@ std::string envelope_script(std::string_view name, std::string_view quantity,
 //! figure and a bounded script).
 constexpr std::int64_t kScatterRuns = 5000;
 
-//! Per --vary key v: the metrics that say most (IAE, fin variation and final error of each
-//! channel) against the drawn value, a panel each, passed runs and the others apart.
+//! The metrics a scatter shows (campaign.metrics() indices): per channel its IAE, actuator
+//! variation and final error, then the final states.
+std::vector<std::size_t> scatter_metrics(const Campaign& campaign) {
+  std::vector<std::size_t> out;
+  const std::vector<CampaignMetric>& metrics = campaign.metrics();
+  for (std::size_t c = 0; c < campaign.channels().size(); ++c)
+    for (const char* base : {"iae", "actuator_variation", "final_error"})
+      for (std::size_t m = 0; m < metrics.size(); ++m)
+        if (metrics[m].channel == static_cast<int>(c) && metrics[m].base == base) out.push_back(m);
+  for (std::size_t m = 0; m < metrics.size(); ++m)
+    if (metrics[m].base == "final_state") out.push_back(m);
+  return out;
+}
+
+//! Per --vary key v: the metrics that say most (scatter_metrics) against the drawn value, a
+//! panel each, three to a row, passed runs and the others apart.
 std::string scatter_script(std::string_view name, const Campaign& campaign,
                            const CampaignResults& results, std::size_t v) {
-  constexpr std::array<std::size_t, 6> kMetrics{0, 3, 12, 6, 9, 13};
+  const std::vector<std::size_t> shown_metrics = scatter_metrics(campaign);
   const VaryKey& key = campaign.vary()[v];
   std::string pass = "$pass << EOD\n", fail = "$fail << EOD\n";
   std::int64_t plotted = 0, failed = 0;
@@ -259,7 +314,7 @@ std::string scatter_script(std::string_view name, const Campaign& campaign,
     const bool ok = r.outcome == RunOutcome::finished && r.acceptance_passed;
     std::string& to = ok ? pass : fail;
     to += number(r.drawn[v]);
-    for (const std::size_t m : kMetrics)
+    for (const std::size_t m : shown_metrics)
       to += " " + (std::isfinite(r.metrics[m]) ? number(r.metrics[m]) : std::string("NaN"));
     to += "\n";
     ++plotted;
@@ -271,33 +326,55 @@ std::string scatter_script(std::string_view name, const Campaign& campaign,
       "# afsmc campaign figure '{0}': metrics against the drawn {1} (runs of index < {2}, "
       "rejected draws left out).\nreset\nload 'common.gp'\n{3}{4}",
       name, key.key, kScatterRuns, pass, fail);
+  const std::size_t cols = std::min<std::size_t>(3, shown_metrics.size());
+  const std::size_t rows = (shown_metrics.size() + cols - 1) / cols;
+  const int height = static_cast<int>(150 + 350 * rows);
   std::string body = fmt::format(
-      "  set multiplot layout 2,3 title {} noenhanced font ',14' margins 0.06, 0.99, 0.09, 0.88 "
-      "spacing 0.07, 0.13\n  set xlabel {} noenhanced font ',10'\n  set tics font ',9'\n"
+      "  set multiplot layout {},{} title {} noenhanced font ',14' margins 0.06, 0.99, {}, {} "
+      "spacing 0.07, {}\n  set xlabel {} noenhanced font ',10'\n  set tics font ',9'\n"
       "  unset key\n",
+      rows, cols,
       gp::quote(fmt::format("{}: the metrics against the drawn {}; {} runs, green passed, red "
                             "{} not passed",
                             campaign.name(), key.key, plotted, failed)),
+      number(76.5 / height), number(1.0 - 102.0 / height), number(110.5 / height),
       gp::quote(key.key));
-  for (std::size_t k = 0; k < kMetrics.size(); ++k) {
-    const CampaignMetric& metric = campaign_metrics()[kMetrics[k]];
-    const Shown label = shown(metric.name, metric.unit);
-    const std::string channel = std::string_view(metric.name).starts_with("heading") ||
-                                        std::string_view(metric.name) == "final_heading_error_deg"
-                                    ? "heading"
-                                    : "depth";
+  for (std::size_t k = 0; k < shown_metrics.size(); ++k) {
+    const CampaignMetric& metric = campaign.metrics()[shown_metrics[k]];
+    const Shown label = shown(campaign, metric);
+    const bool final = metric.base == "final_error" || metric.base == "final_state";
     body += fmt::format(
         "  set ylabel {} font ',10'\n  plot $pass using 1:{} with points pt 7 ps 0.4 lc rgb "
         "'#1a9850' title 'passed', $fail using 1:{} with points pt 7 ps 0.4 lc rgb '#d73027' "
         "title 'not passed'\n",
-        gp::quote(label.label.starts_with("final")
-                      ? fmt::format("{} [{}]", label.label, label.unit)
-                      : fmt::format("{} {} [{}]", channel, label.label, label.unit)),
+        gp::quote(
+            final ? fmt::format("{} [{}]", label.label, label.unit)
+                  : fmt::format("{} {} [{}]",
+                                campaign.channels()[static_cast<std::size_t>(metric.channel)].name,
+                                label.label, label.unit)),
         k + 2, k + 2);
   }
   body += "  unset multiplot\n";
-  s += gp::multi_output(name, body, 1500, 850);
+  s += gp::multi_output(name, body, 1500, height);
   return s;
+}
+
+//! An envelope figure's words for channel c: the quantity, its axis label and settings.
+struct EnvelopeWords {
+  std::string quantity, ylabel, settings;
+};
+
+EnvelopeWords envelope_words(const Campaign& campaign, std::size_t c) {
+  const sim::ChannelSpec& channel = campaign.channels()[c];
+  if (fins(campaign) && channel.name == "depth")
+    return {"depth z", "depth z [m] (positive down)", "set yrange [*:*] reverse\n"};
+  if (fins(campaign) && channel.name == "heading") return {"heading ψ", "heading ψ [°]", ""};
+  const std::string unit = printed_unit(output_unit(channel));
+  const sim::ColumnInfo* output = column_of(campaign, channel.output);
+  const std::string quantity = output != nullptr
+                                   ? fmt::format("{} {}", output->words, output->symbol)
+                                   : fmt::format("{} {}", channel.name, channel.output);
+  return {quantity, fmt::format("{} [{}]", quantity, unit), ""};
 }
 
 }  // namespace
@@ -305,38 +382,42 @@ std::string scatter_script(std::string_view name, const Campaign& campaign,
 std::vector<FigureScript> campaign_figure_scripts(const Campaign& campaign,
                                                   const CampaignResults& results) {
   const std::size_t finished = results.finished_metric(0, nullptr).size();
-  const std::size_t depth[] = {0, 1, 2, 3, 4, 5, 12};
-  const std::size_t heading[] = {6, 7, 8, 9, 10, 11, 13};
+  const std::vector<sim::ChannelSpec>& channels = campaign.channels();
   std::vector<FigureScript> scripts;
   scripts.push_back(
       {"common",
        "# afsmc campaign figures: the look every figure of this folder shares.\n" + gp::style(),
        false});
-  scripts.push_back({"histograms_depth", histogram_script("histograms_depth", "depth",
-                                                          campaign.name(), results, depth)});
-  scripts.push_back({"histograms_heading", histogram_script("histograms_heading", "heading",
-                                                            campaign.name(), results, heading)});
+  // Per channel its metrics and its final error; the final states on the last channel's page.
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    std::vector<std::size_t> metrics;
+    for (std::size_t m = 0; m < campaign.metrics().size(); ++m) {
+      const CampaignMetric& metric = campaign.metrics()[m];
+      if (metric.channel == static_cast<int>(c) || (metric.channel < 0 && c + 1 == channels.size()))
+        metrics.push_back(m);
+    }
+    const std::string name = "histograms_" + channels[c].name;
+    scripts.push_back({name, histogram_script(name, channels[c].name, campaign, results, metrics)});
+  }
   for (std::size_t v = 0; v < campaign.vary().size(); ++v) {
     const std::string name = fmt::format("scatter_{}", v + 1);
     scripts.push_back({name, scatter_script(name, campaign, results, v)});
   }
   if (finished > 0 && results.envelope().runs() > 0) {
-    const FigureOptions o = figure_options(campaign.base());
-    std::string z_ref, psi_ref;
-    if (campaign.base().plant == PlantKind::remus100) {
-      const remus::RemusConfig& c = campaign.base().remus();
-      z_ref = reference_block(campaign, "depth", c.depth.reference, remus::kDepthUnits, 1.0);
-      psi_ref =
-          reference_block(campaign, "heading", c.heading.reference, remus::kHeadingUnits, 1.0);
+    const auto references = scenario_references(campaign.base());
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const EnvelopeWords words = envelope_words(campaign, c);
+      std::string described, block;
+      if (c < references.size()) {
+        described = describe_reference(references[c].first, references[c].second);
+        block = reference_block(campaign, channels[c].name, references[c].first,
+                                references[c].second, 1.0);
+      }
+      const std::string name = "envelope_" + channels[c].name;
+      scripts.push_back(
+          {name, envelope_script(name, words.quantity, words.ylabel, envelope_column(channels[c]),
+                                 "", words.settings, campaign.name(), finished, described, block)});
     }
-    scripts.push_back({"envelope_depth",
-                       envelope_script("envelope_depth", "depth z", "depth z [m] (positive down)",
-                                       "z_m", "", "set yrange [*:*] reverse\n", campaign.name(),
-                                       finished, o.depth_reference, z_ref)});
-    scripts.push_back(
-        {"envelope_heading",
-         envelope_script("envelope_heading", "heading ψ", "heading ψ [°]", "psi_deg", "", "",
-                         campaign.name(), finished, o.heading_reference, psi_ref)});
   }
   return scripts;
 }

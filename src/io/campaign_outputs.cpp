@@ -14,6 +14,7 @@
 #include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
 #include "afsmc_io/envelope.hpp"
+#include "afsmc_io/metric_fields.hpp"
 #include "afsmc_io/text_format.hpp"
 
 namespace afsmc::io {
@@ -61,7 +62,7 @@ void runs_csv(const Campaign& campaign, const CampaignResults& results,
   for (const VaryKey& v : campaign.vary())
     out += "," + csv_field(vary_column(v.key));
   out += ",status,failure_reason,acceptance_passed";
-  for (const CampaignMetric& m : campaign_metrics())
+  for (const CampaignMetric& m : campaign.metrics())
     out += fmt::format(",{}", m.name);
   out += '\n';
   results.for_each([&](const RunRecord& r) {
@@ -132,8 +133,8 @@ std::string summary_json(const Campaign& campaign, const CampaignResults& result
   out += fmt::format("  \"failures\": {},\n",
                      summary.diverged + summary.bad_input + summary.acceptance_failed);
   out += "  \"metrics_over\": \"finished runs\",\n  \"metrics\": {";
-  const auto& metrics = campaign_metrics();
-  for (std::size_t m = 0; m < kCampaignMetricCount; ++m) {
+  const auto& metrics = campaign.metrics();
+  for (std::size_t m = 0; m < metrics.size() && m < summary.metrics.size(); ++m) {
     const SampleSummary& s = summary.metrics[m];
     out += fmt::format("{}\n    {}: {{\"unit\": {}, {}, \"worst\": {}, \"worst_run\": {}}}",
                        m ? "," : "", quoted_string(metrics[m].name), quoted_string(metrics[m].unit),
@@ -201,8 +202,8 @@ std::string summary_markdown(const Campaign& campaign, const CampaignResults& re
       "e.g. never settled; worst: largest, or largest magnitude for signed errors).\n\n"
       "| metric | unit | n | missing | mean | std | p5 | p50 | p95 | worst | worst run |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto& metrics = campaign_metrics();
-  for (std::size_t m = 0; m < kCampaignMetricCount; ++m) {
+  const auto& metrics = campaign.metrics();
+  for (std::size_t m = 0; m < metrics.size() && m < summary.metrics.size(); ++m) {
     const SampleSummary& s = summary.metrics[m];
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", metrics[m].name,
                       metrics[m].unit, s.count, s.missing, md_number(s.mean), md_number(s.std),
@@ -255,29 +256,45 @@ std::string summary_markdown(const Campaign& campaign, const CampaignResults& re
     if (failures > kListed)
       md += fmt::format("\n… and {} more: see runs.csv.\n", failures - kListed);
   }
-  md +=
-      "\nFiles: `runs.csv` (one row per run), `summary.json`, `envelope.csv`, `figures/` "
-      "(histograms_depth, histograms_heading, envelope_depth, envelope_heading).\n";
+  std::string figures;
+  for (const char* kind : {"histograms", "envelope"})
+    for (const sim::ChannelSpec& channel : campaign.channels())
+      figures += fmt::format("{}{}_{}", figures.empty() ? "" : ", ", kind, channel.name);
+  md += fmt::format(
+      "\nFiles: `runs.csv` (one row per run), `summary.json`, `envelope.csv`, `figures/` ({}).\n",
+      figures);
   return md;
+}
+
+std::string envelope_column(const sim::ChannelSpec& channel) {
+  return fmt::format("{}_{}", channel.output, unit_in_name(output_unit(channel)));
 }
 
 std::string envelope_csv(const Campaign& campaign, const CampaignResults& results) {
   const EnvelopeAccumulator& e = results.envelope();
   if (e.runs() == 0) return {};
   const std::size_t points = campaign.grid().t.size();
-  const EnvelopeBands bz = e.bands(0), bpsi = e.bands(1);
-  std::string out =
-      "t,z_m_min,z_m_p5,z_m_p50,z_m_p95,z_m_max,psi_deg_min,psi_deg_p5,psi_deg_p50,psi_deg_p95,"
-      "psi_deg_max,runs,quantile_runs\n";
+  const std::vector<sim::ChannelSpec>& channels = campaign.channels();
+  std::vector<EnvelopeBands> bands;
+  std::string out = "t";
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    bands.push_back(e.bands(c));
+    for (const char* q : {"min", "p5", "p50", "p95", "max"})
+      out += fmt::format(",{}_{}", envelope_column(channels[c]), q);
+  }
+  out += ",runs,quantile_runs\n";
   for (std::size_t j = 0; j < points; ++j) {
     append_number(out, campaign.grid().t[j]);
-    for (const EnvelopeBands* b : {&bz, &bpsi})
-      for (const std::vector<double>* v : {&b->min, &b->p5, &b->p50, &b->p95, &b->max}) {
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const EnvelopeBands& b = bands[c];
+      for (const std::vector<double>* v : {&b.min, &b.p5, &b.p50, &b.p95, &b.max}) {
         out += ',';
-        append_number(out, b == &bpsi ? rad2deg((*v)[j]) : (*v)[j]);  // ψ in degrees
+        append_number(out, channels[c].angle ? rad2deg((*v)[j]) : (*v)[j]);  // angles in degrees
       }
+    }
     // Runs with a value at t (min and max are over them), and those the quantiles are over.
-    fmt::format_to(std::back_inserter(out), ",{},{}\n", bz.count[j], bz.quantile_count[j]);
+    fmt::format_to(std::back_inserter(out), ",{},{}\n", bands.front().count[j],
+                   bands.front().quantile_count[j]);
   }
   return out;
 }

@@ -1,5 +1,13 @@
 #include "afsmc_io/campaign_record.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+#include "afsmc_io/metric_fields.hpp"
+
 namespace afsmc::io {
 
 const char* to_string(RunOutcome outcome) noexcept {
@@ -16,23 +24,51 @@ const char* to_string(RunOutcome outcome) noexcept {
   return "?";
 }
 
-const std::array<CampaignMetric, kCampaignMetricCount>& campaign_metrics() noexcept {
-  static const std::array<CampaignMetric, kCampaignMetricCount> metrics{{
-      {"depth_iae_m_s", "m·s", false},
-      {"depth_settling_time_s", "s", false},
-      {"depth_steady_state_error_m", "m", true},
-      {"depth_actuator_variation_deg_per_s", "deg/s", false},
-      {"depth_high_frequency_power_deg2", "deg²", false},
-      {"depth_saturation_fraction", "1", false},
-      {"heading_iae_deg_s", "deg·s", false},
-      {"heading_settling_time_s", "s", false},
-      {"heading_steady_state_error_deg", "deg", true},
-      {"heading_actuator_variation_deg_per_s", "deg/s", false},
-      {"heading_high_frequency_power_deg2", "deg²", false},
-      {"heading_saturation_fraction", "1", false},
-      {"final_depth_error_m", "m", true},
-      {"final_heading_error_deg", "deg", true},
-  }};
+namespace {
+
+//! The metric_fields() a campaign keeps of each channel (in metric_fields()' order).
+constexpr std::array<std::string_view, 6> kCampaignBases{"iae",
+                                                         "settling_time",
+                                                         "steady_state_error",
+                                                         "actuator_variation",
+                                                         "high_frequency_power",
+                                                         "saturation_fraction"};
+
+}  // namespace
+
+std::vector<CampaignMetric> campaign_metrics(const sim::Run& run) {
+  std::vector<CampaignMetric> metrics;
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    const sim::ChannelSpec& channel = run.channel(c);
+    for (const MetricField& f : metric_fields(channel, ChannelMetricsResult{}))
+      if (std::find(kCampaignBases.begin(), kCampaignBases.end(), f.base) != kCampaignBases.end())
+        metrics.push_back({channel.name + "_" + f.name,
+                           f.unit.empty() ? "1" : f.unit,
+                           f.base,
+                           static_cast<int>(c),
+                           {},
+                           f.base == "steady_state_error"});
+  }
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    const sim::ChannelSpec& channel = run.channel(c);
+    const std::string unit = output_unit(channel);
+    metrics.push_back({fmt::format("final_{}_error_{}", channel.name, unit_in_name(unit)),
+                       unit,
+                       "final_error",
+                       static_cast<int>(c),
+                       {},
+                       true});
+  }
+  for (const sim::FinalAcceptance& f : run.acceptance().finals) {
+    std::string unit = f.unit;  // "deg" for an angle; else the column's SI unit
+    if (unit.empty())
+      for (const sim::ColumnInfo& info : run.column_info())
+        if (info.name == f.column) unit = info.unit;
+    const std::string name = unit.empty()
+                                 ? "final_" + f.column
+                                 : fmt::format("final_{}_{}", f.column, unit_in_name(unit));
+    metrics.push_back({name, unit.empty() ? "1" : unit, "final_state", -1, f.column, true});
+  }
   return metrics;
 }
 

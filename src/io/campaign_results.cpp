@@ -124,16 +124,19 @@ void EnvelopeAccumulator::decode(std::string_view& in) {
 
 // --- CampaignResults -------------------------------------------------------------------------
 
-CampaignResults::CampaignResults(RunRange range, std::size_t vary_count, std::size_t points)
+CampaignResults::CampaignResults(RunRange range, std::size_t vary_count,
+                                 std::vector<CampaignMetric> metrics, std::size_t points,
+                                 std::size_t channels)
     : range_(range),
       vary_count_(vary_count),
+      metrics_(std::move(metrics)),
       outcome_(static_cast<std::size_t>(std::max<std::int64_t>(0, range.size())),
                static_cast<std::uint8_t>(RunOutcome::not_run)),
       passed_(outcome_.size(), 0),
       seed_(outcome_.size(), 0),
-      metrics_(outcome_.size() * kCampaignMetricCount, kNaN),
+      values_(outcome_.size() * metrics_.size(), kNaN),
       drawn_(outcome_.size() * vary_count, kNaN),
-      envelope_(points, 2) {}
+      envelope_(points, channels) {}
 
 void CampaignResults::put(const RunRecord& r) {
   if (!range_.contains(r.index)) throw std::out_of_range("campaign results: run out of range");
@@ -141,8 +144,10 @@ void CampaignResults::put(const RunRecord& r) {
   outcome_[k] = static_cast<std::uint8_t>(r.outcome);
   passed_[k] = r.acceptance_passed ? 1 : 0;
   seed_[k] = r.seed;
+  const std::size_t m = metrics_.size();
+  if (r.metrics.size() != m) throw std::invalid_argument("campaign results: wrong metric count");
   std::copy(r.metrics.begin(), r.metrics.end(),
-            metrics_.begin() + static_cast<std::ptrdiff_t>(k * kCampaignMetricCount));
+            values_.begin() + static_cast<std::ptrdiff_t>(k * m));
   for (std::size_t v = 0; v < vary_count_; ++v)
     drawn_[k * vary_count_ + v] = v < r.drawn.size() ? r.drawn[v] : kNaN;
   if (!r.reason.empty()) {
@@ -151,16 +156,16 @@ void CampaignResults::put(const RunRecord& r) {
                                      [](const auto& e, std::int64_t i) { return e.first < i; });
     reasons_.insert(at, {r.index, r.reason});
   }
-  if (r.outcome == RunOutcome::finished && !r.envelope_z.empty())
-    envelope_.add(r.index, {r.envelope_z, r.envelope_psi});
+  if (r.outcome == RunOutcome::finished && !r.envelope.empty()) envelope_.add(r.index, r.envelope);
 }
 
 void CampaignResults::fill_columns(std::size_t k, RunRecord& r) const {
   r.outcome = static_cast<RunOutcome>(outcome_[k]);
   r.acceptance_passed = passed_[k] != 0;
   r.seed = seed_[k];
-  std::copy_n(metrics_.begin() + static_cast<std::ptrdiff_t>(k * kCampaignMetricCount),
-              kCampaignMetricCount, r.metrics.begin());
+  const std::size_t m = metrics_.size();
+  r.metrics.assign(values_.begin() + static_cast<std::ptrdiff_t>(k * m),
+                   values_.begin() + static_cast<std::ptrdiff_t>((k + 1) * m));
   r.drawn.assign(drawn_.begin() + static_cast<std::ptrdiff_t>(k * vary_count_),
                  drawn_.begin() + static_cast<std::ptrdiff_t>((k + 1) * vary_count_));
 }
@@ -168,7 +173,7 @@ void CampaignResults::fill_columns(std::size_t k, RunRecord& r) const {
 RunRecord CampaignResults::at(std::int64_t index) const {
   RunRecord r;
   r.index = index;
-  r.metrics.fill(kNaN);
+  r.metrics.assign(metrics_.size(), kNaN);
   if (!range_.contains(index)) return r;
   const std::size_t k = slot(index);
   fill_columns(k, r);
@@ -206,7 +211,7 @@ std::vector<double> CampaignResults::finished_metric(std::size_t m,
   }
   for (std::size_t k = 0; k < outcome_.size(); ++k) {
     if (static_cast<RunOutcome>(outcome_[k]) != RunOutcome::finished) continue;
-    values.push_back(metrics_[k * kCampaignMetricCount + m]);
+    values.push_back(values_[k * metrics_.size() + m]);
     if (indices != nullptr) indices->push_back(range_.begin + static_cast<std::int64_t>(k));
   }
   return values;
@@ -218,11 +223,17 @@ void CampaignResults::merge(CampaignResults&& other) {
     *this = std::move(other);
     return;
   }
-  if (other.vary_count_ != vary_count_)
+  const auto same = [](const CampaignMetric& a, const CampaignMetric& b) {
+    return a.name == b.name && a.unit == b.unit && a.base == b.base && a.channel == b.channel &&
+           a.column == b.column && a.signed_error == b.signed_error;
+  };
+  if (other.vary_count_ != vary_count_ ||
+      !std::equal(metrics_.begin(), metrics_.end(), other.metrics_.begin(), other.metrics_.end(),
+                  same))
     throw std::invalid_argument("campaign results: merging different campaigns");
   const RunRange merged{std::min(range_.begin, other.range_.begin),
                         std::max(range_.end, other.range_.end)};
-  CampaignResults all(merged, vary_count_, envelope_.points());
+  CampaignResults all(merged, vary_count_, metrics_, envelope_.points(), envelope_.columns());
   for (const CampaignResults* part : {this, &other})
     part->for_each([&](const RunRecord& r) {
       if (all.outcome(r.index) != RunOutcome::not_run)
@@ -239,10 +250,17 @@ void CampaignResults::encode(std::string& out) const {
   bytes::put<std::int64_t>(out, range_.begin);
   bytes::put<std::int64_t>(out, range_.end);
   bytes::put<std::int64_t>(out, static_cast<std::int64_t>(vary_count_));
+  bytes::put<std::int64_t>(out, static_cast<std::int64_t>(metrics_.size()));
+  for (const CampaignMetric& m : metrics_) {
+    for (const std::string* text : {&m.name, &m.unit, &m.base, &m.column})
+      bytes::put_text(out, *text);
+    bytes::put<std::int64_t>(out, m.channel);
+    bytes::put<std::uint8_t>(out, m.signed_error ? 1 : 0);
+  }
   bytes::put_span<std::uint8_t>(out, outcome_);
   bytes::put_span<std::uint8_t>(out, passed_);
   bytes::put_span<std::int64_t>(out, seed_);
-  bytes::put_span<double>(out, metrics_);
+  bytes::put_span<double>(out, values_);
   bytes::put_span<double>(out, drawn_);
   bytes::put<std::int64_t>(out, static_cast<std::int64_t>(reasons_.size()));
   for (const auto& [index, reason] : reasons_) {
@@ -263,14 +281,26 @@ CampaignResults CampaignResults::decode(std::string_view in) {
     const auto vary = r.get<std::int64_t>();
     if (part.range_.size() < 0 || vary < 0 || vary > 1024) r.fail("malformed sizes");
     part.vary_count_ = static_cast<std::size_t>(vary);
+    const auto metrics = r.get<std::int64_t>();
+    if (metrics < 0 || metrics > 4096) r.fail("malformed metric count");
+    for (std::int64_t m = 0; m < metrics; ++m) {
+      CampaignMetric metric;
+      for (std::string* text : {&metric.name, &metric.unit, &metric.base, &metric.column})
+        *text = r.text();
+      const auto channel = r.get<std::int64_t>();
+      if (channel < -1 || channel > 1024) r.fail("malformed metric channel");
+      metric.channel = static_cast<int>(channel);
+      metric.signed_error = r.get<std::uint8_t>() != 0;
+      part.metrics_.push_back(std::move(metric));
+    }
     const auto n = static_cast<std::size_t>(part.range_.size());
     part.outcome_ = r.vector<std::uint8_t>();
     part.passed_ = r.vector<std::uint8_t>();
     part.seed_ = r.vector<std::int64_t>();
-    part.metrics_ = r.vector<double>();
+    part.values_ = r.vector<double>();
     part.drawn_ = r.vector<double>();
     if (part.outcome_.size() != n || part.passed_.size() != n || part.seed_.size() != n ||
-        part.metrics_.size() != n * kCampaignMetricCount ||
+        part.values_.size() != n * part.metrics_.size() ||
         part.drawn_.size() != n * part.vary_count_)
       r.fail("wrong column length");
     for (const std::uint8_t o : part.outcome_)

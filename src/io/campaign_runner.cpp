@@ -21,7 +21,7 @@ RunRange block_of(std::int64_t runs, int rank, int size) noexcept {
 CampaignResults run_campaign(const Campaign& campaign, RunRange range, const RunControl& control) {
   const std::int64_t n = std::max<std::int64_t>(0, range.size());
   CampaignResults results({range.begin, range.begin + n}, campaign.vary().size(),
-                          campaign.grid().t.size());
+                          campaign.metrics(), campaign.grid().t.size(), campaign.channels().size());
   const int threads = std::max(1, control.threads);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                             static_cast<std::size_t>(threads));

@@ -68,11 +68,10 @@ CampaignSummary summarize_campaign(const CampaignResults& results, std::span<con
         break;
     }
   });
-  const auto& metrics = campaign_metrics();
   std::vector<std::int64_t> finished_index;
-  for (std::size_t m = 0; m < kCampaignMetricCount; ++m) {
-    const std::vector<double> values = results.finished_metric(m, &finished_index);
-    s.metrics[m] = summarize(values, finished_index, metrics[m].signed_error);
+  for (const CampaignMetric& metric : results.metrics()) {
+    const std::vector<double> values = results.finished_metric(s.metrics.size(), &finished_index);
+    s.metrics.push_back(summarize(values, finished_index, metric.signed_error));
   }
   for (std::size_t v = 0; v < vary_count; ++v)
     s.drawn.push_back(summarize(drawn[v], completed_index, false));

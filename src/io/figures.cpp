@@ -784,6 +784,21 @@ std::string describe_reference(const ReferenceConfig& r, const ReferenceUnits& u
   return {};
 }
 
+std::vector<std::pair<ReferenceConfig, ReferenceUnits>> scenario_references(
+    const Scenario& scenario) {
+  if (scenario.plant == PlantKind::remus100) {
+    const remus::RemusConfig& c = scenario.remus();
+    return {{c.depth.reference, remus::kDepthUnits}, {c.heading.reference, remus::kHeadingUnits}};
+  }
+  return std::visit(
+      [](const auto& plant) {
+        std::vector<std::pair<ReferenceConfig, ReferenceUnits>> r;
+        if constexpr (requires { channel_references(plant); }) r = channel_references(plant);
+        return r;
+      },
+      scenario.config);
+}
+
 FigureOptions figure_options(const Scenario& scenario) {
   FigureOptions o;
   o.title = scenario.name;
@@ -800,13 +815,7 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
   FigureOptions o = figure_options(scenario);
   if (!run.column_info().empty()) {
     o.columns.assign(run.column_info().begin(), run.column_info().end());
-    const auto references = std::visit(
-        [](const auto& plant) {
-          std::vector<std::pair<ReferenceConfig, ReferenceUnits>> r;
-          if constexpr (requires { channel_references(plant); }) r = channel_references(plant);
-          return r;
-        },
-        scenario.config);
+    const auto references = scenario_references(scenario);
     std::vector<std::string> suffixes;  // of the law columns s_SUFFIX, one per channel in order
     for (const std::string& name : run.columns())
       if (name.starts_with("s_")) suffixes.push_back(name.substr(2));

@@ -60,6 +60,22 @@ std::string unit_in_name(std::string_view unit) {
   return out;
 }
 
+std::string squared_unit(std::string_view unit) {
+  if (unit.empty()) return {};
+  std::string out;
+  for (std::size_t i = 0; i < unit.size();) {
+    const std::size_t dot = unit.find("·", i), slash = unit.find('/', i);
+    const std::size_t end = std::min(dot, slash);
+    out += unit.substr(i, end - i);
+    out += "²";
+    if (end == std::string_view::npos) break;
+    const std::size_t step = end == dot ? std::string_view("·").size() : 1;
+    out += unit.substr(end, step);
+    i = end + step;
+  }
+  return out;
+}
+
 std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
                                        const ChannelMetricsResult& m) {
   const std::string y = output_unit(channel), u = actuator_unit(channel);
@@ -77,11 +93,11 @@ std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
             "mean of e over the last 10 % of the run");
   add_field(f, "steady_state_abs_error", m.steady_state_abs_error * ys, y,
             "largest |e| over the last 10 % of the run");
-  add_field(f, "control_effort", m.control_effort * us * us, u + "²·s",
+  add_field(f, "control_effort", m.control_effort * us * us, squared_unit(u) + "·s",
             "∫a²dt of the actual actuator a");
   add_field(f, "actuator_variation", m.total_variation_rate * us, u + "/s",
             "Σ|a_k − a_(k−1)| / elapsed time: how fast the actuator moves on average");
-  add_field(f, "high_frequency_power", m.high_frequency_power * us * us, u + "²",
+  add_field(f, "high_frequency_power", m.high_frequency_power * us * us, squared_unit(u),
             "power of the actuator signal above 1 Hz (chattering index)");
   add_field(f, "saturation_fraction", m.saturation_fraction, "",
             "fraction of the time with the actuator at its limit");
@@ -89,13 +105,6 @@ std::vector<MetricField> metric_fields(const sim::ChannelSpec& channel,
 }
 
 namespace {
-
-// The unit of a square: "rad/s" → "rad²/s²", "m" → "m²".
-std::string squared(const std::string& unit) {
-  const auto slash = unit.find('/');
-  if (slash == std::string::npos) return unit + "²";
-  return unit.substr(0, slash) + "²/" + unit.substr(slash + 1) + "²";
-}
 
 // One table for several channels' fields (the same fields in the same order for each).
 std::string fields_markdown(const std::vector<sim::ChannelSpec>& channels,
@@ -140,7 +149,7 @@ SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::Sliding
       f.sliding, "saturated_fraction", d.saturated_fraction, "",
       "fraction of the control periods whose command was cut to the actuator limit (where the "
       "Lyapunov argument of Eqs. (57)–(58) does not apply)");
-  const std::string v = squared(spec.unit);
+  const std::string v = squared_unit(spec.unit);
   add_field(f.lyapunov, "v_final", d.v_final, v,
             "V_s = ½s², the measurable part of Eq. (57), at the end");
   add_field(f.lyapunov, "v_max_after_reaching", d.v_max_after_reaching, v,
@@ -166,7 +175,7 @@ std::vector<MetricField> spectrum_fields(const sim::ChannelSpec& channel,
   const bool has = p.segments > 0;
   const double nan = std::nan("");
   std::vector<MetricField> f;
-  const std::string u2 = u + "²";
+  const std::string u2 = squared_unit(u);
   add_field(f, "segment", has ? static_cast<double>(p.segment) * p.sample_period : nan, "s",
             "length of Welch's segments (Hann window, half overlap, mean removed)");
   add_field(f, "segments", static_cast<double>(p.segments), "",

@@ -104,7 +104,8 @@ std::string trajectory_csv(const Trajectory& trajectory) {
 }
 
 std::string spectrum_column(const sim::ChannelSpec& channel) {
-  return fmt::format("psd_{}_{}2_per_hz", channel.actuator, unit_in_name(actuator_unit(channel)));
+  return fmt::format("psd_{}_{}_per_hz", channel.actuator,
+                     unit_in_name(squared_unit(actuator_unit(channel))));
 }
 
 std::vector<sim::SpectrumResult> writable_spectra(const sim::Run& run) {

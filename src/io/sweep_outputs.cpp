@@ -25,8 +25,8 @@ std::vector<const std::vector<double>*> axes(const Campaign& c) {
   return a;
 }
 
-std::size_t metric_index(const std::string& name) {
-  const auto& metrics = campaign_metrics();
+std::size_t metric_index(const Campaign& campaign, const std::string& name) {
+  const auto& metrics = campaign.metrics();
   for (std::size_t m = 0; m < metrics.size(); ++m)
     if (name == metrics[m].name) return m;
   throw std::invalid_argument("sweep: no campaign metric " + name);
@@ -56,18 +56,27 @@ constexpr MetricWords kMetricWords[] = {
     {"heading_actuator_variation_deg_per_s", "rudder variation", "Σ|Δδ_r|/T [°/s]"},
 };
 
-// "depth IAE" (the metric's name if it has no words).
-std::string metric_short(const std::string& name) {
-  for (const MetricWords& w : kMetricWords)
-    if (name == w.metric) return w.words;
-  return name;
+// The campaign metric of a sweep metric's name.
+const CampaignMetric& metric_of(const Campaign& campaign, const std::string& name) {
+  return campaign.metrics().at(metric_index(campaign, name));
 }
 
-// "depth IAE ∫|z_d − z| dt [m·s]".
-std::string metric_words(const std::string& name) {
+// "depth IAE", "cart IAE", "cart actuator variation".
+std::string metric_short(const Campaign& campaign, const std::string& name) {
+  for (const MetricWords& w : kMetricWords)
+    if (name == w.metric) return w.words;
+  const CampaignMetric& m = metric_of(campaign, name);
+  const std::string& channel = campaign.channels().at(static_cast<std::size_t>(m.channel)).name;
+  return fmt::format("{} {}", channel, m.base == "iae" ? "IAE" : "actuator variation");
+}
+
+// "depth IAE ∫|z_d − z| dt [m·s]", "cart IAE ∫|e| dt [m·s]".
+std::string metric_words(const Campaign& campaign, const std::string& name) {
   for (const MetricWords& w : kMetricWords)
     if (name == w.metric) return fmt::format("{} {}", w.words, w.formula);
-  return name;
+  const CampaignMetric& m = metric_of(campaign, name);
+  return fmt::format("{} {} [{}]", metric_short(campaign, name),
+                     m.base == "iae" ? "∫|e| dt" : "Σ|Δu|/T", m.unit);
 }
 
 // The range that shows every cell of an axis whole: half a step beyond its ends.
@@ -114,10 +123,11 @@ void check(const SweepEntry& e) {
 
 }  // namespace
 
-const std::vector<std::string>& sweep_metrics() {
-  static const std::vector<std::string> names{"depth_iae_m_s", "heading_iae_deg_s",
-                                              "depth_actuator_variation_deg_per_s",
-                                              "heading_actuator_variation_deg_per_s"};
+std::vector<std::string> sweep_metrics(const Campaign& campaign) {
+  std::vector<std::string> names;
+  for (const char* base : {"iae", "actuator_variation"})
+    for (const CampaignMetric& m : campaign.metrics())
+      if (m.base == base && m.channel >= 0) names.push_back(m.name);
   return names;
 }
 
@@ -127,9 +137,9 @@ std::vector<SweepCell> sweep_cells(const Campaign& campaign, const CampaignResul
   for (const auto* values : a)
     cells *= values->size();
   const std::int64_t realizations = campaign.options().realizations;
+  const std::vector<std::string> names = sweep_metrics(campaign);
   std::vector<SweepCell> out(cells);
-  std::vector<std::vector<std::int64_t>> counts(cells,
-                                                std::vector<std::int64_t>(sweep_metrics().size()));
+  std::vector<std::vector<std::int64_t>> counts(cells, std::vector<std::int64_t>(names.size()));
   for (std::size_t c = 0; c < cells; ++c) {
     std::size_t rest = c;
     out[c].point.resize(a.size());
@@ -137,11 +147,11 @@ std::vector<SweepCell> sweep_cells(const Campaign& campaign, const CampaignResul
       out[c].point[g] = (*a[g])[rest % a[g]->size()];
       rest /= a[g]->size();
     }
-    out[c].means.assign(sweep_metrics().size(), 0.0);
+    out[c].means.assign(names.size(), 0.0);
   }
   std::vector<std::size_t> metrics;
-  for (const std::string& m : sweep_metrics())
-    metrics.push_back(metric_index(m));
+  for (const std::string& m : names)
+    metrics.push_back(metric_index(campaign, m));
   results.for_each([&](const RunRecord& r) {
     SweepCell& cell = out.at(static_cast<std::size_t>(r.index / realizations));
     ++cell.runs;
@@ -171,7 +181,7 @@ std::string sweep_grid_csv(const std::vector<SweepEntry>& entries) {
   for (std::size_t g = 0; g < entries.front().campaign->grid_axes(); ++g)
     out += "," + entries.front().campaign->vary()[g].key;
   out += ",runs,passed,pass_rate,finished,diverged,bad_input";
-  for (const std::string& m : sweep_metrics())
+  for (const std::string& m : sweep_metrics(*entries.front().campaign))
     out += ",mean_" + m;
   out += '\n';
   for (const SweepEntry& e : entries) {
@@ -287,16 +297,16 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
   std::vector<FigureScript> scripts;
   if (entries.empty()) return scripts;
   check(entries.front());
-  const auto& names = sweep_metrics();
+  const Campaign& first = *entries.front().campaign;
+  const std::vector<std::string> names = sweep_metrics(first);
   const auto it = std::find(names.begin(), names.end(), metric);
   if (it == names.end()) throw std::invalid_argument("sweep: no sweep metric " + metric);
   const auto m = static_cast<std::size_t>(it - names.begin());
-  const Campaign& first = *entries.front().campaign;
   const auto a = axes(first);
   scripts.push_back(
       {"common", "# afsmc sweep figures: the shared look.\n" + gp::style(false), false});
   const std::string key1 = first.vary()[0].key;
-  const std::string metric_label = "mean " + metric_words(metric);
+  const std::string metric_label = "mean " + metric_words(first, metric);
   if (a.size() == 1) {
     std::string data, rate_plot, metric_plot;
     for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -329,7 +339,7 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
         "  unset key\n"
         "  set ylabel {}\n  set yrange [*:*]\n  plot {}\n  unset multiplot\n",
         gp::quote(fmt::format("{}: pass rate and {} over the sweep ({} realization{} per point)",
-                              scenario, metric_short(metric), first.options().realizations,
+                              scenario, metric_short(first, metric), first.options().realizations,
                               first.options().realizations == 1 ? "" : "s")),
         gp::quote(key1), rate_plot, gp::quote(metric_label), metric_plot);
     s += gp::multi_output("pass_rate", body, 1000, 800);
@@ -346,10 +356,11 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
       for (std::size_t j = 0; j < n2; ++j) {
         const SweepCell& c = cells[(i * n2 + j) * block];
         const double r = flown_rate(c);
-        data +=
-            fmt::format("{} {} {} {} {}\n", gp::number(c.point[0]), gp::number(c.point[1]),
-                        gp::number(100.0 * r), gp::number(c.means[m]),
-                        gp::quote(std::isnan(r) ? "rejected" : fmt::format("{:.0f}", 100.0 * r)));
+        data += fmt::format("{} {} {} {} {}\n", gp::number(c.point[0]), gp::number(c.point[1]),
+                            gp::number(100.0 * r), gp::number(c.means[m]),
+                            // A datablock's string field: in double quotes, which gnuplot strips
+                            // (it prints single ones).
+                            std::isnan(r) ? "\"rejected\"" : fmt::format("\"{:.0f}\"", 100.0 * r));
       }
       data += "\n";
     }
@@ -376,7 +387,7 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
                               e.campaign->options().realizations,
                               e.campaign->options().realizations == 1 ? "" : "s")),
         gp::quote(key1), gp::quote(key2), axis_range(*a[0]), axis_range(*a[1]), labels,
-        gp::quote(metric_label + ", over the finished runs"));
+        gp::quote(metric_label + ", over the finished runs (blank: none finished)"));
     s += gp::multi_output(name, body, 1400, 600);
     scripts.push_back({name, s});
   }

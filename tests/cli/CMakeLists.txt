@@ -75,6 +75,10 @@ add_test(NAME scripts.actuation
 # The benchmark table of docs/plants.md runs and tabulates its 18 rows (3 plants × 2 cases × 3 laws).
 add_test(NAME scripts.benchmarks
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/benchmarks.sh ${CMAKE_CURRENT_BINARY_DIR}/benchmarks > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/benchmarks.md) -eq 19 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/benchmarks.csv) -eq 19")
+# The benchmark sweeps of docs/plants.md run: 3 plants, each grid flown by both laws (grid.csv:
+# a header and 2 × 35, 2 × 35, 2 × 20 points), and sweeps.md tabulates them.
+add_test(NAME scripts.benchmark_sweeps
+         COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-sweeps && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-sweeps.sh $d > /dev/null && test $(grep -c '^| ' $d/sweeps.md) -eq 4 && test $(wc -l < $d/ball-beam/grid.csv) -eq 71 && test $(wc -l < $d/cart-pole/grid.csv) -eq 71 && test $(wc -l < $d/tora/grid.csv) -eq 41 && test -s $d/cart-pole/afsmc/envelope.csv")
 # The ablation of docs/results.md runs and tabulates its 24 rows (8 forms × 3 cases).
 add_test(NAME scripts.ablation
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/ablation.sh ${CMAKE_CURRENT_BINARY_DIR}/ablation > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.md) -eq 27 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.csv) -eq 25")

@@ -344,6 +344,94 @@ TEST(CampaignResults, RoundTripBitForBit) {
       std::runtime_error);
 }
 
+// A campaign of each benchmark plant records that plant's channel, its final errors and the
+// states its acceptance bounds at the end — deterministically over threads and splits, and
+// through the byte codec the MPI ranks exchange.
+struct BenchmarkCampaign {
+  const char* scenario;
+  const char* vary;
+  const char* metrics;   // runs.csv's metric columns
+  const char* envelope;  // envelope.csv's header
+  const char* figures;   // the figure names, in order
+};
+
+class BenchmarkCampaigns : public ::testing::TestWithParam<BenchmarkCampaign> {};
+
+TEST_P(BenchmarkCampaigns, RecordTheirOwnChannelsDeterministically) {
+  const BenchmarkCampaign& b = GetParam();
+  CampaignOptions o;
+  o.scenario_file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / b.scenario;
+  o.runs = 6;
+  o.vary = {b.vary};
+  const Campaign c(o);
+  const auto one = afsmc::io::run_campaign(c, {0, 6}, {1});
+  const auto two = afsmc::io::run_campaign(c, {0, 6}, {2});
+  auto split = afsmc::io::run_campaign(c, {2, 6}, {2});
+  split.merge(afsmc::io::run_campaign(c, {0, 2}, {1}));
+  const std::string csv = afsmc::io::runs_csv(c, one);
+  EXPECT_EQ(afsmc::io::runs_csv(c, two), csv);
+  EXPECT_EQ(afsmc::io::runs_csv(c, split), csv);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_TRUE(header.ends_with(b.metrics)) << header;
+  const std::string envelope = afsmc::io::envelope_csv(c, one);
+  EXPECT_EQ(envelope.substr(0, envelope.find('\n')), b.envelope);
+  EXPECT_EQ(afsmc::io::envelope_csv(c, split), envelope);
+
+  // Every run finished, with a value in every metric but the settling time (never settled
+  // within the 2 % band is NaN by definition) — none of it made up.
+  for (std::int64_t i = 0; i < 6; ++i) {
+    const RunRecord r = one.at(i);
+    EXPECT_EQ(r.outcome, RunOutcome::finished) << r.reason;
+    ASSERT_EQ(r.metrics.size(), c.metrics().size());
+    for (std::size_t m = 0; m < r.metrics.size(); ++m) {
+      if (c.metrics()[m].base == "settling_time") continue;
+      EXPECT_TRUE(std::isfinite(r.metrics[m])) << c.metrics()[m].name << " of run " << i;
+    }
+  }
+
+  // The codec carries the plant's metrics: a part of another plant's campaign cannot merge.
+  std::string bytes;
+  one.encode(bytes);
+  const auto back = afsmc::io::CampaignResults::decode(bytes);
+  EXPECT_EQ(afsmc::io::runs_csv(c, back), csv);
+  EXPECT_EQ(afsmc::io::envelope_csv(c, back), envelope);
+  const Campaign remus(short_campaign(1));
+  auto other = afsmc::io::run_campaign(remus, {6, 7}, {1});
+  EXPECT_THROW(other.merge(afsmc::io::CampaignResults::decode(bytes)), std::invalid_argument);
+
+  std::string names;
+  for (const auto& f : afsmc::io::campaign_figure_scripts(c, one))
+    names += (names.empty() ? "" : " ") + f.name;
+  EXPECT_EQ(names, b.figures);
+  const auto summary = afsmc::io::summarize_campaign(one, c.vary());
+  EXPECT_EQ(summary.metrics.size(), c.metrics().size());
+  EXPECT_EQ(summary.finished, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Plants, BenchmarkCampaigns,
+    ::testing::Values(
+        BenchmarkCampaign{
+            "ball-beam.toml", "ball_beam.ball_mass_kg=uniform(0.04,0.08)",
+            "position_iae_m_s,position_settling_time_s,position_steady_state_error_m,"
+            "position_actuator_variation_N_m_per_s,position_high_frequency_power_N2_m2,"
+            "position_saturation_fraction,final_position_error_m",
+            "t,r_m_min,r_m_p5,r_m_p50,r_m_p95,r_m_max,runs,quantile_runs",
+            "common histograms_position scatter_1 envelope_position"},
+        BenchmarkCampaign{"cart-pole.toml", "cart_pole.theta0_deg=uniform(-15,15)",
+                          "cart_iae_m_s,cart_settling_time_s,cart_steady_state_error_m,"
+                          "cart_actuator_variation_N_per_s,cart_high_frequency_power_N2,"
+                          "cart_saturation_fraction,final_cart_error_m,final_theta_deg",
+                          "t,x_m_min,x_m_p5,x_m_p50,x_m_p95,x_m_max,runs,quantile_runs",
+                          "common histograms_cart scatter_1 envelope_cart"},
+        BenchmarkCampaign{
+            "tora.toml", "tora.xi0_nd=uniform(0.5,1.5)",
+            "platform_iae_nd_s,platform_settling_time_s,platform_steady_state_error_nd,"
+            "platform_actuator_variation_nd_per_s,platform_high_frequency_power_nd2,"
+            "platform_saturation_fraction,final_platform_error_nd",
+            "t,xi_nd_min,xi_nd_p5,xi_nd_p50,xi_nd_p95,xi_nd_max,runs,quantile_runs",
+            "common histograms_platform scatter_1 envelope_platform"}));
+
 TEST(EnvelopeAccumulator, ExactMinMaxOverAllRunsQuantilesOverTheFirstIndicesAnyOrder) {
   constexpr std::int64_t n = afsmc::io::EnvelopeAccumulator::kQuantileRuns + 500;
   const auto run = [](std::int64_t i) {

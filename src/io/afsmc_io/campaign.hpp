@@ -15,7 +15,8 @@
 namespace afsmc::io {
 
 //! The most runs one campaign takes: their results are kept in memory to the end, ≈ 130 bytes
-//! per run (CampaignResults), so at most ≈ 1.3 GB.
+//! per run of the REMUS (CampaignResults: 8 per metric and drawn value, 10 more), so at most
+//! ≈ 1.3 GB.
 inline constexpr std::int64_t kMaxCampaignRuns = 10000000;
 
 //! A campaign that cannot start (bad --runs, --vary, --set or scenario): nothing has run and
@@ -79,7 +80,14 @@ class Campaign {
   //! The scenario with the --set arguments only (its name heads the outputs).
   [[nodiscard]] const Scenario& base() const noexcept { return base_; }
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
-  //! Where every finished run's depth and heading are sampled (the base scenario's log grid).
+  //! The metrics every run records (campaign_metrics() of the base scenario's run).
+  [[nodiscard]] const std::vector<CampaignMetric>& metrics() const noexcept { return metrics_; }
+  //! The channels of the plant (those of the base scenario's run), and the words of its columns
+  //! (sim::Run::column_info; empty for the REMUS, whose figures name their own).
+  [[nodiscard]] const std::vector<sim::ChannelSpec>& channels() const noexcept { return channels_; }
+  [[nodiscard]] const std::vector<sim::ColumnInfo>& columns() const noexcept { return columns_; }
+  //! Where every finished run's channel outputs (depth and heading) are sampled (the base
+  //! scenario's log grid).
   [[nodiscard]] const EnvelopeGrid& grid() const noexcept { return grid_; }
   //! "0042": the index zero-padded to the width of runs() − 1, at least 4 digits.
   [[nodiscard]] std::string run_folder(std::int64_t index) const;
@@ -93,6 +101,9 @@ class Campaign {
   std::string name_;
   std::uint64_t seed_ = 0;
   EnvelopeGrid grid_;
+  std::vector<CampaignMetric> metrics_;
+  std::vector<sim::ChannelSpec> channels_;
+  std::vector<sim::ColumnInfo> columns_;
 };
 
 }  // namespace afsmc::io

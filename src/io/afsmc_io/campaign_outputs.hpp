@@ -26,7 +26,7 @@ struct CampaignExecution {
 //! index order: index, seed, one column per --vary key (named by the key, its dots made
 //! underscores: vehicle_fin_coefficient_factor), status (finished |
 //! diverged | bad_input), failure_reason (quoted when it needs it), acceptance_passed (0/1), and
-//! the columns of campaign_metrics(). Numbers in shortest round-trip form, "nan" where a value
+//! the columns of campaign.metrics(). Numbers in shortest round-trip form, "nan" where a value
 //! does not exist: the same records give the same bytes.
 [[nodiscard]] std::string runs_csv(const Campaign& campaign, const CampaignResults& results);
 
@@ -43,11 +43,15 @@ struct CampaignExecution {
                                            const CampaignSummary& summary,
                                            const CampaignExecution& execution);
 
-//! envelope.csv: per instant of campaign.grid(): t, then for z [m] and psi [rad] the min, p5,
-//! p50, p95 and max over the finished runs (z_m_min, z_m_p5, …, psi_deg_max: depth in m, heading in
-//! degrees), runs (how many runs have a value there: min and max are over them) and quantile_runs
-//! (those the quantiles are over: the finished runs of index < EnvelopeAccumulator::kQuantileRuns).
-//! Empty string when no run finished.
+//! The stem of a channel's columns in envelope.csv: its output column with the unit it is
+//! written in, "z_m", "psi_deg" (angles in degrees), "x_m".
+[[nodiscard]] std::string envelope_column(const sim::ChannelSpec& channel);
+
+//! envelope.csv: per instant of campaign.grid(): t, then for each channel's output (the REMUS: z
+//! [m] and psi, written in degrees) the min, p5, p50, p95 and max over the finished runs
+//! (envelope_column() + "_min", z_m_p5, …, psi_deg_max), runs (how many runs have a value there:
+//! min and max are over them) and quantile_runs (those the quantiles are over: the finished runs
+//! of index < EnvelopeAccumulator::kQuantileRuns). Empty string when no run finished.
 [[nodiscard]] std::string envelope_csv(const Campaign& campaign, const CampaignResults& results);
 
 //! Writes runs.csv, summary.json, summary.md and envelope.csv into `dir` (created if needed;

@@ -1,9 +1,10 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "afsmc/sim/run.hpp"
 
 namespace afsmc::io {
 
@@ -17,26 +18,27 @@ enum class RunOutcome {
 
 [[nodiscard]] const char* to_string(RunOutcome outcome) noexcept;
 
-//! A metric a campaign records per run: its runs.csv column, unit, and whether it is a signed
-//! error (whose worst value is the one of largest magnitude) or a cost (worst = largest).
+//! A metric a campaign records per run: its runs.csv column, unit, what it is without its
+//! channel and unit (a metric_fields() base, "final_error", or "final_state"), the channel it
+//! belongs to (-1 for a plant state bounded at the end, AcceptanceSpec::FinalBound), and whether
+//! it is a signed error (whose worst value is the one of largest magnitude) or a cost (worst =
+//! largest).
 struct CampaignMetric {
-  const char* name;
-  const char* unit;
-  bool signed_error;
+  std::string name;    //!< e.g. "depth_iae_m_s", "final_theta_deg"
+  std::string unit;    //!< e.g. "m·s"
+  std::string base;    //!< e.g. "iae", "final_error", "final_state"
+  int channel = -1;    //!< index of the run's channel; -1: a final state
+  std::string column;  //!< final_state: the bounded plant column, e.g. "theta"; else empty
+  bool signed_error = false;
 };
 
-//! The channels a campaign records (the REMUS depth and heading; campaigns of other plants come
-//! with them, see docs/architecture.md).
-inline constexpr std::size_t kCampaignChannels = 2;
-inline constexpr std::size_t kCampaignMetricsPerChannel = 6;
-inline constexpr std::size_t kCampaignMetricCount = 2 * kCampaignMetricsPerChannel + 2;
-
-//! The metrics of runs.csv, in column order: per channel (depth_, heading_) iae,
-//! settling_time, steady_state_error, actuator_variation, high_frequency_power,
-//! saturation_fraction as metric_fields() reports them (angles in degrees, the unit in the
-//! name: depth_iae_m_s, heading_iae_deg_s), then the acceptance's final errors
-//! final_depth_error_m (z_ref − z) and final_heading_error_deg (ssa(ψ_ref − ψ)).
-[[nodiscard]] const std::array<CampaignMetric, kCampaignMetricCount>& campaign_metrics() noexcept;
+//! The metrics of runs.csv of a campaign of `run`'s plant, in column order: per channel (e.g.
+//! depth_, heading_) iae, settling_time, steady_state_error, actuator_variation,
+//! high_frequency_power, saturation_fraction as metric_fields() reports them (angles in degrees,
+//! the unit in the name: depth_iae_m_s, heading_iae_deg_s); then each channel's final error
+//! reference − output (final_depth_error_m, final_heading_error_deg: ssa for angles); then each
+//! plant state the acceptance bounds at the end (final_theta_deg: a cart–pole's pole angle).
+[[nodiscard]] std::vector<CampaignMetric> campaign_metrics(const sim::Run& run);
 
 //! What a campaign learns of one run: its outcome, metrics and the samples of its envelope. A
 //! run's trajectory is reduced to this as soon as it ends, and the record to its columns in
@@ -48,9 +50,10 @@ struct RunRecord {
   RunOutcome outcome = RunOutcome::not_run;
   std::string reason;              //!< why it diverged or was rejected; empty otherwise
   bool acceptance_passed = false;  //!< afsmc::io::Acceptance::passed() of a finished run
-  std::array<double, kCampaignMetricCount> metrics{};  //!< NaN where not available
-  //! Depth z [m] and heading ψ [rad] on the campaign's EnvelopeGrid; empty unless finished.
-  std::vector<double> envelope_z, envelope_psi;
+  std::vector<double> metrics;     //!< one per campaign_metrics(); NaN where not available
+  //! Each channel's output (SI: depth z [m], heading ψ [rad]) on the campaign's EnvelopeGrid;
+  //! empty unless finished.
+  std::vector<std::vector<double>> envelope;
 };
 
 }  // namespace afsmc::io

@@ -41,6 +41,7 @@ class EnvelopeAccumulator {
   void merge(const EnvelopeAccumulator& other);
 
   [[nodiscard]] std::size_t points() const noexcept { return points_; }
+  [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
   [[nodiscard]] std::int64_t runs() const noexcept { return runs_; }
   //! Column c's bands: min, max, count exact; p5, p50, p95 over the quantile sample.
   [[nodiscard]] EnvelopeBands bands(std::size_t column) const;
@@ -63,16 +64,19 @@ class EnvelopeAccumulator {
 };
 
 //! Everything a campaign keeps of its runs, in memory of O(1) per run: per run of its range,
-//! the outcome, the acceptance, the metrics and the drawn values in columns (8·(14 + k) + 2
-//! bytes); the reasons of the runs that failed; and the envelope of the finished runs' depth and
+//! the outcome, the acceptance, the seed, the m metrics and the k drawn values in columns
+//! (8·(m + k) + 10 bytes: 130 for the REMUS's 14 metrics and one --vary key); the reasons of
+//! the runs that failed; and the envelope of the finished runs' channel outputs, e.g. depth and
 //! heading (EnvelopeAccumulator). A run's trajectory is never kept: its record is reduced to this
 //! as soon as it ends.
 class CampaignResults {
  public:
   CampaignResults() = default;
-  //! Room for the runs of `range`, none completed; `vary_count` drawn values per run and the
-  //! envelope on a grid of `points` instants.
-  CampaignResults(RunRange range, std::size_t vary_count, std::size_t points);
+  //! Room for the runs of `range`, none completed; `vary_count` drawn values and the `metrics`
+  //! (campaign_metrics()) per run, and the envelope of `channels` outputs on a grid of `points`
+  //! instants.
+  CampaignResults(RunRange range, std::size_t vary_count, std::vector<CampaignMetric> metrics,
+                  std::size_t points, std::size_t channels);
 
   //! Stores a run's record (its index in the range; envelope samples, when it has them, go to
   //! the envelope). Thread-safe for distinct indices.
@@ -80,6 +84,8 @@ class CampaignResults {
 
   [[nodiscard]] RunRange range() const noexcept { return range_; }
   [[nodiscard]] std::size_t vary_count() const noexcept { return vary_count_; }
+  //! The metrics of every record, in the order of RunRecord::metrics.
+  [[nodiscard]] const std::vector<CampaignMetric>& metrics() const noexcept { return metrics_; }
   //! Run `index`'s record (without envelope samples); outcome not_run if it did not run.
   [[nodiscard]] RunRecord at(std::int64_t index) const;
   [[nodiscard]] RunOutcome outcome(std::int64_t index) const noexcept {
@@ -87,7 +93,7 @@ class CampaignResults {
   }
   //! `f(record)` for every completed run, in index order (one record object reused).
   void for_each(const std::function<void(const RunRecord&)>& f) const;
-  //! Metric m (campaign_metrics() order) of every finished run in index order, and their
+  //! Metric m (metrics() order) of every finished run in index order, and their
   //! indices.
   [[nodiscard]] std::vector<double> finished_metric(std::size_t m,
                                                     std::vector<std::int64_t>* indices) const;
@@ -113,9 +119,10 @@ class CampaignResults {
 
   RunRange range_;
   std::size_t vary_count_ = 0;
+  std::vector<CampaignMetric> metrics_;
   std::vector<std::uint8_t> outcome_, passed_;
   std::vector<std::int64_t> seed_;
-  std::vector<double> metrics_;                                // kCampaignMetricCount per run
+  std::vector<double> values_;                                 // metrics_.size() per run
   std::vector<double> drawn_;                                  // vary_count_ per run
   std::vector<std::pair<std::int64_t, std::string>> reasons_;  // of the failed runs, by index
   std::unique_ptr<std::mutex> reasons_mutex_ = std::make_unique<std::mutex>();

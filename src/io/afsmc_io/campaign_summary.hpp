@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -21,15 +20,15 @@ struct PassRateBin {
   std::int64_t diverged = 0, bad_input = 0;
 };
 
-//! The statistics of a campaign's runs: counts of each outcome and, per metric of
-//! campaign_metrics(), the summary over the finished runs (a diverged run's metrics describe a
-//! truncated run and are left out; a rejected run has none).
+//! The statistics of a campaign's runs: counts of each outcome and, per metric of its
+//! CampaignResults::metrics(), the summary over the finished runs (a diverged run's metrics
+//! describe a truncated run and are left out; a rejected run has none).
 struct CampaignSummary {
   std::int64_t completed = 0;  //!< records with an outcome other than not_run
   std::int64_t finished = 0, diverged = 0, bad_input = 0;
   std::int64_t acceptance_failed = 0;  //!< finished runs that fail the acceptance
-  std::array<SampleSummary, kCampaignMetricCount> metrics{};
-  std::vector<SampleSummary> drawn;  //!< per --vary argument, over the completed runs
+  std::vector<SampleSummary> metrics;  //!< per CampaignResults::metrics()
+  std::vector<SampleSummary> drawn;    //!< per --vary argument, over the completed runs
   //! Per --vary argument (when summarize_campaign is given the keys): the pass rate by drawn
   //! value: one bin per value of a choice, kPassRateBins equal bins over [a, b] of a uniform
   //! and over the drawn range of a normal.

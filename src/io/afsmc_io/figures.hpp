@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "afsmc/scenario.hpp"
@@ -58,6 +59,11 @@ struct FigureOptions {
   std::vector<Channel> channels;
   std::vector<sim::ColumnInfo> columns;
 };
+
+//! The references of a scenario's channels, in the order of its run's channels, with the units
+//! their keys are in (the REMUS: depth in m, heading in degrees).
+[[nodiscard]] std::vector<std::pair<ReferenceConfig, ReferenceUnits>> scenario_references(
+    const Scenario& scenario);
 
 //! The options of a run of `scenario`: its name, its fin limit and its two references, in words.
 [[nodiscard]] FigureOptions figure_options(const Scenario& scenario);

@@ -22,6 +22,10 @@ namespace afsmc::io {
 //! "Hz" → "hz").
 [[nodiscard]] std::string unit_in_name(std::string_view unit);
 
+//! The unit of a square, each factor squared: "deg" → "deg²", "rad/s" → "rad²/s²", "N·m" →
+//! "N²·m²"; "" → "".
+[[nodiscard]] std::string squared_unit(std::string_view unit);
+
 //! One reported metric of a channel, the same in metrics.json, comparison.csv/json/md and
 //! runs.csv: its name with its unit (iae_deg_s: every angle in degrees, the unit in the name),
 //! its value in that unit, the unit as printed, and what it means.

@@ -23,12 +23,13 @@ struct SweepEntry {
 struct SweepCell {
   std::vector<double> point;  //!< one value per grid axis
   std::int64_t runs = 0, passed = 0, finished = 0, diverged = 0, bad_input = 0;
-  std::vector<double> means;  //!< one per sweep_metrics()
+  std::vector<double> means;  //!< one per sweep_metrics(campaign)
 };
 
-//! The metrics grid.csv reports per cell (runs.csv names): the IAE and fin variation of both
-//! channels.
-[[nodiscard]] const std::vector<std::string>& sweep_metrics();
+//! The metrics grid.csv reports per cell (runs.csv names): the IAE of every channel, then their
+//! actuator (fin) variation: for the REMUS depth_iae_m_s, heading_iae_deg_s,
+//! depth_actuator_variation_deg_per_s, heading_actuator_variation_deg_per_s.
+[[nodiscard]] std::vector<std::string> sweep_metrics(const Campaign& campaign);
 
 //! The cells of a grid campaign, in run order (the first axis slowest).
 [[nodiscard]] std::vector<SweepCell> sweep_cells(const Campaign& campaign,
