@@ -2,6 +2,9 @@
 
 #include <memory>
 
+#include "afsmc/benchmarks/ball_beam_run.hpp"
+#include "afsmc/benchmarks/cart_pole_run.hpp"
+#include "afsmc/benchmarks/tora_run.hpp"
 #include "afsmc/remus/assemble.hpp"
 #include "afsmc/scenario.hpp"
 #include "afsmc/sim/run.hpp"

@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "afsmc/surface/chain_surface.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/scenario_file.hpp"
 

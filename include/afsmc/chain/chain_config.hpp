@@ -8,7 +8,7 @@
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
 #include "afsmc/schema/schema.hpp"
-#include "afsmc/surface/chain_surface.hpp"
+#include "afsmc/surface/chain_surface_gains.hpp"
 
 namespace afsmc::chain {
 

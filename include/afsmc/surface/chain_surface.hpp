@@ -11,6 +11,7 @@
 #include "afsmc/parameter_error.hpp"
 #include "afsmc/reference/reference_signal.hpp"
 #include "afsmc/surface/backstepping_surface.hpp"
+#include "afsmc/surface/chain_surface_gains.hpp"
 #include "afsmc/surface/hurwitz_surface.hpp"
 
 namespace afsmc {
@@ -32,15 +33,6 @@ concept ChainModel = requires(const C& c, const std::array<double, C::N>& q,
   { c.g1(xi) } -> std::same_as<double>;
   { c.drift(q) } -> std::same_as<std::array<double, C::N>>;
   { c.input(q) } -> std::same_as<std::array<double, C::N>>;
-};
-
-//! The designer's choices for a chain surface: the z₁-loop's Hurwitz polynomial (φ₁ asks for
-//! z̃₁^(rz) = −Σᵢ cᵢ·z̃₁^(i)), the gains K₁ … K_{rx−1} of Eq. (27) and its continuation, and the
-//! form.
-struct ChainSurfaceGains {
-  std::array<double, 4> c{};  //!< c₀ … c_{rz−1} > 0, a Hurwitz polynomial sʳᶻ + Σ cᵢ sⁱ
-  std::array<double, 4> k{};  //!< K₁ … K_{rx−1} > 0
-  BacksteppingForm form = BacksteppingForm::paper;
 };
 
 //! What a chain surface gives the channel at one sample: s (Eq. (31)), its derivative along the
