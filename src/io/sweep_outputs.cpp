@@ -150,6 +150,7 @@ std::vector<SweepCell> sweep_cells(const Campaign& campaign, const CampaignResul
     out[c].means.assign(names.size(), 0.0);
   }
   std::vector<std::size_t> metrics;
+  metrics.reserve(names.size());
   for (const std::string& m : names)
     metrics.push_back(metric_index(campaign, m));
   results.for_each([&](const RunRecord& r) {
