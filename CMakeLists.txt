@@ -7,6 +7,7 @@ option(AFSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(AFSMC_BUILD_EXAMPLES "Build the numbered examples (run as tests)" ON)
 option(AFSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(AFSMC_PYTHON "Build the Python package afsmc (pybind11; python/, docs/python.md)" ON)
 option(AFSMC_FUZZ "Build the scenario fuzzer (libFuzzer: clang; preset fuzz, docs/fuzzing.md)" OFF)
 if(AFSMC_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND AFSMC_BUILD_TESTS))
   message(FATAL_ERROR "AFSMC_FUZZ needs clang (libFuzzer) and AFSMC_BUILD_TESTS; the compiler "
@@ -82,6 +83,10 @@ endif()
 
 if(AFSMC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(AFSMC_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(CMakePackageConfigHelpers)

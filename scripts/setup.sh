@@ -24,3 +24,12 @@ fi
 preset="${AFSMC_PRESET:-release}"
 cmake --preset "$preset"
 cmake --build --preset "$preset"
+
+# `import afsmc` for /usr/bin/python3: a .pth in the user's site-packages naming the built package
+# (build/python; the Release build only — the sanitizer build has no Python package).
+if [ -d build/python/afsmc ] && [ "$preset" = release ]; then
+  site=$(/usr/bin/python3 -m site --user-site)
+  mkdir -p "$site"
+  echo "$PWD/build/python" > "$site/afsmc.pth"
+  echo "setup: /usr/bin/python3 imports afsmc from $PWD/build/python ($site/afsmc.pth)"
+fi

@@ -7,6 +7,9 @@ find_package(TBB REQUIRED)  # campaigns: tbb::parallel_for over runs
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(afsmc_io STATIC ${io_sources})
 add_library(afsmc::io ALIAS afsmc_io)
+# Position-independent, so that the Python extension (a shared object) can link it too; the
+# numbers do not change (x86-64 without -march: no FMA contraction, whatever is inlined).
+set_target_properties(afsmc_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(afsmc_io PROPERTIES EXPORT_NAME io)
 target_include_directories(afsmc_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
                                            $<INSTALL_INTERFACE:include>)

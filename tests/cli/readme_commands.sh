@@ -2,7 +2,7 @@
 # readme_commands.sh SOURCE_DIR BUILD_DIR WORKDIR: every shell command of the README runs as
 # typed and exits 0. The ```sh blocks are read from README.md (continuation lines joined) and
 # each command is run by bash in WORKDIR, where build/ is the build tree, scenarios/ the shipped
-# scenarios and scripts/ the project's scripts, so that the README's relative paths hold.
+# scenarios, scripts/ and examples/ the project's, so that the README's relative paths hold.
 # `bash scripts/setup.sh` and `bash scripts/test.sh` are what CI itself runs (the test would run
 # itself): only checked to exist.
 set -uo pipefail
@@ -11,6 +11,7 @@ rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 ln -s "$build" build
 ln -s "$src/scenarios" scenarios
 ln -s "$src/scripts" scripts
+ln -s "$src/examples" examples
 fail() { echo "FAIL: $*"; exit 1; }
 
 mapfile -t commands < <(awk '

@@ -1,0 +1,250 @@
+"""afsmc from Python: scenarios, runs and their results, on the same C++ core as the CLI.
+
+Adaptive fuzzy sliding mode control (AFSMC) of under-actuated nonlinear systems: the REMUS 100
+AUV in depth and heading, the ball and beam, the cart-pole and TORA. A scenario is read and
+validated by the CLI's own reader (the same keys, defaults and messages as ``afsmc run``), and a
+run is the CLI's own simulation: its trajectory is bit-identical to ``trajectory.csv``.
+
+    >>> import afsmc
+    >>> s = afsmc.load_scenario("scenarios/paper-nominal.toml", overrides={"depth.k1": 0.2})
+    >>> r = afsmc.run(s)
+    >>> r.status, r.passed
+    ('finished', True)
+    >>> r.trajectory["z"][-1]            # numpy, over the run's own memory
+    >>> r.metrics["depth"]["iae_m_s"]    # metrics.json as a dict
+
+Every key is documented by ``afsmc schema`` (docs/scenarios.md, docs/plants.md); the outputs
+in docs/outputs.md.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import tomllib
+from collections.abc import Iterator, Mapping
+from os import PathLike
+from typing import Any, Union
+
+from . import _afsmc
+from ._afsmc import ScenarioError
+
+__version__: str = _afsmc.__version__
+
+__all__ = [
+    "Result",
+    "Scenario",
+    "ScenarioError",
+    "Trajectory",
+    "load_scenario",
+    "run",
+    "__version__",
+]
+
+Overrides = Union[Mapping[str, Any], list, tuple, None]
+
+
+def _toml_value(value: Any) -> str:
+    """A Python value as the TOML text of a ``--set KEY=VALUE`` override."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "nan"
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return repr(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)  # a TOML basic string
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot give a {type(value).__name__} as a scenario value: {value!r}")
+
+
+def _override_list(overrides: Overrides) -> list[str]:
+    """``{"depth.k1": 0.2}`` or ``["depth.k1=0.2"]`` as the CLI's ``--set`` strings."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, Mapping):
+        return [f"{k}={_toml_value(v)}" for k, v in overrides.items()]
+    out = []
+    for o in overrides:
+        if not isinstance(o, str) or "=" not in o:
+            raise TypeError(f"an override is 'KEY=VALUE' or a dict entry, got {o!r}")
+        out.append(o)
+    return out
+
+
+class Scenario:
+    """A validated scenario: every key of its plant with its value (defaults included).
+
+    Read with :func:`load_scenario` or :meth:`Scenario.from_toml`. Keys are full paths, as in
+    the scenario file and ``--set``: ``scenario["depth.afsmc.alpha1"]``. Setting a key
+    (``scenario["depth.k1"] = 0.2``) re-validates the whole scenario, as ``--set`` does, and
+    raises :class:`ScenarioError` (with ``file``, ``line``, ``column``, ``key``, ``message``)
+    when the value is not accepted.
+    """
+
+    def __init__(self, text: str, source: str, overrides: list[str], handle: Any = None):
+        self._text = text
+        self._source = source
+        self._overrides = list(overrides)
+        self._handle = handle if handle is not None else _afsmc.read_scenario(text, source,
+                                                                              self._overrides)
+        self._values: dict | None = None
+
+    @classmethod
+    def from_toml(cls, text: str, source: str = "<string>",
+                  overrides: Overrides = None) -> "Scenario":
+        """The scenario a TOML text describes (``source`` names it in error messages)."""
+        return cls(text, source, _override_list(overrides))
+
+    @property
+    def name(self) -> str:
+        """The scenario's ``name`` key (names the CLI's default output folder)."""
+        return self._handle.name
+
+    @property
+    def source(self) -> str:
+        """The file (or text) the scenario was read from."""
+        return self._source
+
+    @property
+    def overrides(self) -> list[str]:
+        """The ``KEY=VALUE`` overrides applied on top of the file, in order."""
+        return list(self._overrides)
+
+    def to_toml(self) -> str:
+        """The scenario as TOML, every value explicit: reading it back gives the same scenario
+        (the CLI's ``scenario.resolved.toml``)."""
+        return self._handle.to_toml()
+
+    def to_dict(self) -> dict:
+        """Every key and value, as nested dicts (a copy)."""
+        return tomllib.loads(self.to_toml())
+
+    def with_overrides(self, overrides: Overrides) -> "Scenario":
+        """A new scenario: this one with more overrides (validated now)."""
+        return Scenario(self._text, self._source, self._overrides + _override_list(overrides))
+
+    def __getitem__(self, key: str) -> Any:
+        if self._values is None:
+            self._values = self.to_dict()
+        node: Any = self._values
+        for part in key.split("."):
+            if not isinstance(node, dict) or part not in node:
+                raise KeyError(f"{key}: not a key of this scenario (afsmc schema lists them)")
+            node = node[part]
+        return node
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        overrides = self._overrides + [f"{key}={_toml_value(value)}"]
+        self._handle = _afsmc.read_scenario(self._text, self._source, overrides)
+        self._overrides = overrides
+        self._values = None
+
+    def __repr__(self) -> str:
+        return (f"afsmc.Scenario(name={self.name!r}, source={self._source!r}, "
+                f"overrides={self._overrides!r})")
+
+
+def load_scenario(path: Union[str, PathLike], overrides: Overrides = None) -> Scenario:
+    """Reads and validates a scenario file, with ``overrides`` applied as the CLI's ``--set``
+    (a dict ``{"depth.k1": 0.2}`` or a list ``["depth.k1=0.2"]``). Raises
+    :class:`ScenarioError` naming the file, line, column and key of anything wrong."""
+    path = str(path)
+    o = _override_list(overrides)
+    handle = _afsmc.read_scenario_file(path, o)  # the CLI's checks and messages
+    with open(path, encoding="utf-8") as f:  # read and checked just now
+        text = f.read()
+    return Scenario(text, path, o, handle)
+
+
+class Trajectory(Mapping):
+    """A run's logged columns (``trajectory.csv``'s), each a read-only float64 numpy array over
+    the run's own memory (no copy): ``trajectory["z"]``, ``trajectory["t"]``."""
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self._columns = list(handle.columns)
+        self._arrays: dict = {}
+
+    def __getitem__(self, name: str):
+        if name not in self._arrays:
+            self._arrays[name] = self._handle.column(name)
+        return self._arrays[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._columns)
+
+    def __len__(self) -> int:
+        return len(self._columns)
+
+    @property
+    def rows(self) -> int:
+        """How many rows were logged."""
+        return self._handle.rows
+
+    def to_pandas(self):
+        """The columns as a pandas DataFrame (pandas is optional: ImportError without it)."""
+        import pandas  # noqa: PLC0415 - optional dependency
+
+        return pandas.DataFrame({c: self[c] for c in self._columns})
+
+    def __repr__(self) -> str:
+        return f"afsmc.Trajectory({self.rows} rows × {len(self)} columns)"
+
+
+class Result:
+    """What a run gives: its ``status`` ("finished" or "diverged", with ``reason`` and the time
+    ``t_end``), whether it ``passed`` its acceptance, its ``trajectory`` and its ``metrics``
+    (metrics.json, as a dict)."""
+
+    def __init__(self, scenario: Scenario, handle: Any):
+        self.scenario = scenario
+        self._handle = handle
+        self.trajectory = Trajectory(handle)
+        self._metrics: dict | None = None
+
+    @property
+    def status(self) -> str:
+        return self._handle.status
+
+    @property
+    def reason(self) -> str:
+        """Why the run diverged ("" when it finished)."""
+        return self._handle.reason
+
+    @property
+    def t_end(self) -> float:
+        """The time of the last control step [s]."""
+        return self._handle.t_end
+
+    @property
+    def passed(self) -> bool:
+        """Finished and within its acceptance (metrics.json's acceptance.passed)."""
+        return self.status == "finished" and self._handle.acceptance_passed
+
+    @property
+    def metrics(self) -> dict:
+        """metrics.json of the run, as the CLI writes it (docs/outputs.md), parsed."""
+        if self._metrics is None:
+            self._metrics = json.loads(self._handle.metrics_json())
+        return self._metrics
+
+    def __repr__(self) -> str:
+        return (f"afsmc.Result({self.scenario.name!r}: {self.status}, "
+                f"{'passed' if self.passed else 'not passed'}, {self.trajectory.rows} rows)")
+
+
+def run(scenario: Union[Scenario, str, PathLike], overrides: Overrides = None) -> Result:
+    """Flies a scenario (a :class:`Scenario`, or a file with optional overrides) through the
+    same simulation as ``afsmc run`` and returns its :class:`Result`. The GIL is released while
+    the C++ core flies."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    return Result(scenario, _afsmc.run(scenario._handle))

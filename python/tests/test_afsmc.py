@@ -1,0 +1,163 @@
+"""The Python bindings: the same numbers as the CLI, bad input as exceptions with positions,
+round trips, numpy without copies, the GIL released while the C++ core flies.
+
+Run by ctest (python.pytest) with PYTHONPATH=build/python, AFSMC_CLI (the afsmc executable)
+and AFSMC_SOURCE_DIR set."""
+
+import csv
+import json
+import math
+import os
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import afsmc
+
+SOURCE = Path(os.environ.get("AFSMC_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+CLI = os.environ.get("AFSMC_CLI", str(SOURCE / "build" / "bin" / "afsmc"))
+SCENARIOS = sorted((SOURCE / "scenarios").glob("*.toml"))
+
+
+def cli_run(scenario: Path, out: Path, *sets: str) -> Path:
+    args = [CLI, "run", str(scenario), "--no-figures", "--out", str(out)]
+    for s in sets:
+        args += ["--set", s]
+    done = subprocess.run(args, capture_output=True, text=True)
+    assert done.returncode in (0, 1, 3), done.stderr  # passed, failed acceptance, diverged
+    return out
+
+
+def read_csv(path: Path) -> dict:
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    names, values = rows[0], rows[1:]
+    return {n: [float(r[i]) for r in values] for i, n in enumerate(names)}
+
+
+def test_version_is_the_cli_s():
+    out = subprocess.run([CLI, "--version"], capture_output=True, text=True).stdout.strip()
+    assert out == f"afsmc {afsmc.__version__}"
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS, ids=[s.stem for s in SCENARIOS])
+def test_every_shipped_scenario_flies_bit_identical_to_the_cli(scenario, tmp_path):
+    out = cli_run(scenario, tmp_path / "cli")
+    expected = read_csv(out / "trajectory.csv")
+    r = afsmc.run(afsmc.load_scenario(scenario))
+    assert list(r.trajectory) == list(expected)
+    assert r.trajectory.rows == len(expected["t"])
+    for name, values in expected.items():
+        got = r.trajectory[name]
+        # Every digit: the CSV holds shortest round-trip decimals, so float() gives the double.
+        assert got.tolist() == values, name
+    with open(out / "metrics.json") as f:
+        assert r.metrics == json.load(f)
+    assert r.passed == r.metrics["acceptance"]["passed"]
+    assert r.status == r.metrics["status"]
+
+
+def test_overrides_are_the_cli_s_set(tmp_path):
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    sets = {"simulation.duration_s": 30.0, "depth.k1": 0.25, "depth.controller": "smc"}
+    out = cli_run(scenario, tmp_path / "cli", *(f"{k}={v}" for k, v in sets.items()))
+    r = afsmc.run(scenario, overrides=sets)
+    expected = read_csv(out / "trajectory.csv")
+    assert r.trajectory["z"].tolist() == expected["z"]
+    assert r.scenario["depth.controller"] == "smc"
+    assert r.scenario["simulation.duration_s"] == 30.0
+
+
+def test_a_bad_value_raises_with_file_line_column_and_key():
+    bad = SOURCE / "tests" / "data" / "bad" / "b0_wrong_length.toml"
+    with pytest.raises(afsmc.ScenarioError) as e:
+        afsmc.load_scenario(bad)
+    assert e.value.file == str(bad)
+    assert e.value.line == 4
+    assert e.value.column > 0
+    assert e.value.key == "depth.afsmc.b0"
+    assert str(e.value).startswith(f"{bad}:4:")
+    assert isinstance(e.value, ValueError)
+
+
+def test_a_bad_override_names_itself_as_the_cli_does():
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    with pytest.raises(afsmc.ScenarioError) as e:
+        afsmc.load_scenario(scenario, overrides={"depth.k1": -2})
+    assert str(e.value).startswith("--set depth.k1=-2: depth.k1: must be > 0")
+    assert (e.value.key, e.value.line, e.value.file) == ("depth.k1", 0, "--set depth.k1=-2")
+    s = afsmc.load_scenario(scenario)
+    with pytest.raises(afsmc.ScenarioError, match="did you mean"):
+        s["depth.kk1"] = 0.2
+    assert s.overrides == []  # a rejected value changes nothing
+    with pytest.raises(KeyError):
+        _ = s["depth.no_such_key"]
+    with pytest.raises(TypeError):
+        afsmc.load_scenario(scenario, overrides={"depth.k1": {"a": 1}})
+
+
+def test_a_directory_or_a_missing_file_is_a_scenario_error(tmp_path):
+    with pytest.raises(afsmc.ScenarioError):
+        afsmc.load_scenario(tmp_path)
+    with pytest.raises(afsmc.ScenarioError, match="cannot open"):
+        afsmc.load_scenario(tmp_path / "none.toml")
+
+
+def test_toml_round_trip_and_item_access():
+    s = afsmc.load_scenario(SOURCE / "scenarios" / "cart-pole.toml")
+    text = s.to_toml()
+    back = afsmc.Scenario.from_toml(text, source="resolved")
+    assert back.to_toml() == text
+    assert s["plant"] == "cart_pole"
+    assert s["cart.reference_m"] == 1.0
+    s["cart.reference_m"] = 0.5
+    assert s["cart.reference_m"] == 0.5
+    assert s.overrides == ["cart.reference_m=0.5"]
+    assert afsmc.Scenario.from_toml("").name == ""  # every key at its default
+
+
+def test_the_trajectory_is_numpy_over_the_run_s_memory():
+    r = afsmc.run(SOURCE / "scenarios" / "tora.toml")
+    xi = r.trajectory["xi"]
+    assert xi.dtype == np.float64 and xi.shape == (r.trajectory.rows,)
+    assert not xi.flags.writeable and not xi.flags.owndata
+    assert r.trajectory["xi"] is xi
+    assert np.shares_memory(xi, r.trajectory._handle.column("xi"))
+    with pytest.raises(KeyError):
+        _ = r.trajectory["no_such_column"]
+    del r  # the array keeps the run alive
+    assert math.isfinite(float(xi[-1]))
+
+
+def test_to_pandas_when_pandas_is_installed():
+    pandas = pytest.importorskip("pandas")
+    r = afsmc.run(SOURCE / "scenarios" / "ball-beam.toml")
+    df = r.trajectory.to_pandas()
+    assert isinstance(df, pandas.DataFrame) and list(df.columns) == list(r.trajectory)
+
+
+def test_the_gil_is_released_while_the_core_flies():
+    scenario = afsmc.load_scenario(SOURCE / "scenarios" / "paper-disturbed.toml",
+                                   overrides={"simulation.duration_s": 2000.0})
+    done = {}
+
+    def fly():
+        t = time.perf_counter()
+        done["result"] = afsmc.run(scenario)
+        done["seconds"] = time.perf_counter() - t
+
+    worker = threading.Thread(target=fly)
+    ticks = [time.perf_counter()]  # from before the start: the worker may take the GIL at once
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    ticks.append(time.perf_counter())  # a run holding the GIL ends the loop after its gap
+    worker.join()
+    gaps = np.diff(ticks)
+    # Holding the GIL, the run would stop this loop for its whole duration.
+    assert gaps.max() < 0.5 * done["seconds"], (gaps.max(), done["seconds"])
+    assert done["result"].status == "finished"
