@@ -21,21 +21,26 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import tempfile
 import tomllib
 from collections.abc import Iterator, Mapping
 from os import PathLike
 from typing import Any, Union
 
 from . import _afsmc
-from ._afsmc import ScenarioError
+from ._afsmc import CampaignError, ScenarioError
 
 __version__: str = _afsmc.__version__
 
 __all__ = [
+    "CampaignError",
+    "CampaignResult",
     "Result",
     "Scenario",
     "ScenarioError",
     "Trajectory",
+    "campaign",
     "load_scenario",
     "run",
     "__version__",
@@ -239,12 +244,142 @@ class Result:
                 f"{'passed' if self.passed else 'not passed'}, {self.trajectory.rows} rows)")
 
 
-def run(scenario: Union[Scenario, str, PathLike], overrides: Overrides = None) -> Result:
+def run(scenario: Union[Scenario, str, PathLike], overrides: Overrides = None,
+        controllers: Mapping[str, Any] | None = None) -> Result:
     """Flies a scenario (a :class:`Scenario`, or a file with optional overrides) through the
     same simulation as ``afsmc run`` and returns its :class:`Result`. The GIL is released while
-    the C++ core flies."""
+    the C++ core flies.
+
+    ``controllers`` flies a channel by a law written in Python: ``{"depth": f}`` with
+    ``u = f(s, e, e_rate, desired_acceleration, Ts)`` called every control period — s the
+    channel's sliding variable, e and its rate the error of the output the actuator drives
+    (θ_d − θ for the depth channel), Ts the control period; u [the actuator's SI unit: rad for
+    a fin] is saturated at the actuator's limit. An exception in f is raised again when the run
+    ends (the run holds the last command from then on)."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
         scenario = scenario.with_overrides(overrides)
+    if controllers:
+        laws = []
+        for channel, f in controllers.items():
+            name = f"{channel}:{getattr(f, '__qualname__', 'law')}:{id(f)}"
+            _afsmc.set_law(name, f)
+            laws += [f"{channel}.controller=python", f"{channel}.python.function={name}"]
+        scenario = scenario.with_overrides(laws)
     return Result(scenario, _afsmc.run(scenario._handle))
+
+
+class CampaignResult:
+    """A campaign's completed runs, as ``afsmc campaign`` records them (docs/campaigns.md).
+
+    ``columns`` are runs.csv's, one array per column in run order: ``index``, ``seed``, each
+    varied key (named by the key, e.g. ``"vehicle.fin_coefficient_factor"``), ``status``,
+    ``failure_reason``, ``acceptance_passed``, then the metrics (``depth_iae_m_s`` …).
+    ``summary`` is summary.json as a dict; ``runs_csv()`` the CLI's runs.csv, byte for byte.
+    """
+
+    def __init__(self, handle: Any):
+        self._handle = handle
+        self.columns: dict = handle.columns()
+        self._summary: dict | None = None
+
+    @property
+    def runs(self) -> int:
+        """How many runs the campaign asked for."""
+        return self._handle.runs
+
+    @property
+    def completed(self) -> int:
+        """How many ran (all of them unless interrupted)."""
+        return len(self.columns["index"])
+
+    @property
+    def interrupted(self) -> bool:
+        return self._handle.interrupted
+
+    @property
+    def seed(self) -> int:
+        """The campaign seed S (run i flies simulation.seed = run_seed(S, i))."""
+        return self._handle.seed
+
+    @property
+    def passed(self):
+        """Per completed run: finished within its acceptance (a bool array)."""
+        return self.columns["acceptance_passed"]
+
+    @property
+    def pass_rate(self) -> float:
+        return float(self.passed.mean()) if self.completed else math.nan
+
+    @property
+    def summary(self) -> dict:
+        """summary.json: outcome counts, per-metric statistics, pass rate by drawn value."""
+        if self._summary is None:
+            self._summary = json.loads(self._handle.summary_json())
+        return self._summary
+
+    def runs_csv(self) -> str:
+        """runs.csv as ``afsmc campaign`` writes it."""
+        return self._handle.runs_csv()
+
+    def to_pandas(self):
+        """The columns as a pandas DataFrame (pandas is optional: ImportError without it)."""
+        import pandas  # noqa: PLC0415 - optional dependency
+
+        return pandas.DataFrame(self.columns)
+
+    def __repr__(self) -> str:
+        return (f"afsmc.CampaignResult({self.completed} of {self.runs} runs"
+                f"{', interrupted' if self.interrupted else ''}, pass rate {self.pass_rate:.3f})")
+
+
+def _assignments(values: Any, what: str) -> list[str]:
+    """{"k": "uniform(0, 1)"} or ["k=uniform(0, 1)"] as KEY=VALUE strings."""
+    if values is None:
+        return []
+    if isinstance(values, Mapping):
+        out = []
+        for k, v in values.items():
+            if isinstance(v, (list, tuple)) and what == "grid":  # (a, b, n)
+                v = ":".join(str(x) for x in v)
+            out.append(f"{k}={v}")
+        return out
+    return [str(v) for v in values]
+
+
+def campaign(scenario: Union[Scenario, str, PathLike], runs: int = 0, vary: Any = None,
+             threads: int | None = None, seed: int | None = None, grid: Any = None,
+             realizations: int = 1, overrides: Overrides = None) -> CampaignResult:
+    """N runs of a scenario in parallel, as ``afsmc campaign`` flies them (the same seeds,
+    draws and records: ``runs_csv()`` is the CLI's runs.csv, byte for byte).
+
+    ``vary``: ``{"vehicle.fin_coefficient_factor": "uniform(0.5, 2)"}`` (or ``--vary`` strings);
+    ``grid``: ``{"depth.k1": (0.1, 0.3, 5)}`` (or ``"KEY=a:b:n"``), then ``runs`` must be 0 and
+    the grid's cells × ``realizations`` are flown. ``threads``: default all cores. The GIL is
+    released while it flies; Ctrl-C stops it cleanly — no new run starts, the runs in flight
+    finish — and raises KeyboardInterrupt whose ``campaign`` attribute holds the completed runs.
+    Bad arguments raise :class:`CampaignError` or :class:`ScenarioError` before any run.
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    threads = threads if threads is not None else (os.cpu_count() or 1)
+    args = (runs, _assignments(vary, "vary"), scenario.overrides, seed, threads,
+            _assignments(grid, "grid"), realizations)
+    if os.path.isfile(scenario.source):
+        handle = _afsmc.campaign(scenario.source, *args)
+    else:  # a scenario from a text: the campaign reads it from a file of its own
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, (scenario.name or "scenario") + ".toml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(scenario._text)
+            handle = _afsmc.campaign(path, *args)
+    result = CampaignResult(handle)
+    if result.interrupted:
+        error = KeyboardInterrupt(f"campaign interrupted: {result.completed} of {result.runs} "
+                                  "runs completed (in the exception's .campaign)")
+        error.campaign = result
+        raise error
+    return result

@@ -6,12 +6,27 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc_io/acceptance.hpp"
+#include "afsmc_io/campaign.hpp"
+#include "afsmc_io/campaign_outputs.hpp"
+#include "afsmc_io/campaign_runner.hpp"
+#include "afsmc_io/campaign_summary.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
@@ -25,6 +40,94 @@ using afsmc::io::ScenarioError;
 //! A scenario as read and validated, with what it was read from.
 struct ScenarioHandle {
   ReadScenario read;
+};
+
+// --- A law written in Python ------------------------------------------------------------------
+
+//! The Python callables the "python" law calls, by the name its `function` key gives. They are
+//! kept alive for the process (a law of a run may call one until the run ends).
+std::map<std::string, PyObject*>& python_laws() {
+  static auto* laws = new std::map<std::string, PyObject*>();  // never destroyed: no Py_DECREF
+  return *laws;                                                // after the interpreter is gone
+}
+std::mutex python_laws_mutex;
+
+//! The first exception a Python law raised in this thread's run, to re-raise after it.
+thread_local PyObject *law_error_type = nullptr, *law_error_value = nullptr,
+                      *law_error_trace = nullptr;
+
+struct PythonLawConfig {
+  std::string function;  //!< a name given by afsmc.run(..., controllers=...)
+  bool operator==(const PythonLawConfig&) const = default;
+};
+
+void describe(afsmc::schema::Visitor& v, PythonLawConfig& c) {
+  v.text("function", c.function,
+         {"", {}, "the Python callable, by the name afsmc.run(..., controllers=...) gave it"});
+}
+
+//! u = f(s, e, ė, ẍ_d, Ts) in Python, every control period, saturated at the actuator limit.
+//! The GIL is taken for the call; an exception or a non-finite u holds the last command, and
+//! the exception is raised again when the run ends.
+class PythonLaw {
+ public:
+  using Config = PythonLawConfig;
+  static constexpr afsmc::LawInfo info{
+      "python", afsmc::LawKind::sliding,
+      "a law written in Python, u = f(s, e, e_rate, desired_acceleration, Ts) (afsmc.run)"};
+
+  PythonLaw(const Config& c, const afsmc::LawContext& context)
+      : name_(c.function), u_max_(context.u_max) {
+    const std::lock_guard<std::mutex> lock(python_laws_mutex);
+    const auto it = python_laws().find(name_);
+    if (it == python_laws().end())
+      throw afsmc::ParameterError("python.function", "no Python law named '" + name_ + "'");
+    f_ = it->second;
+  }
+
+  afsmc::LawOutput step(const afsmc::LawInput& in, double Ts) noexcept {
+    if (!failed_) {
+      try {
+        call(in, Ts);
+      } catch (...) {  // call() keeps what it can report for after the run
+        failed_ = true;
+      }
+    }
+    u_ = std::clamp(u_raw_, -u_max_, u_max_);
+    return {u_, u_raw_};
+  }
+  void columns(std::vector<std::string>& /*names*/, std::string_view /*suffix*/) const {}
+  void log(double*& /*row*/) const noexcept {}
+  void report(afsmc::ReportSink& r) const { r.text("function", name_); }
+
+ private:
+  //! u = f(...) with the GIL; the first exception is kept for the end of the run.
+  void call(const afsmc::LawInput& in, double Ts) {
+    const py::gil_scoped_acquire gil;
+    try {
+      const auto u =
+          py::handle(f_)(in.s, in.error, in.error_rate, in.desired_acceleration, Ts).cast<double>();
+      if (std::isfinite(u)) u_raw_ = u;
+    } catch (py::error_already_set& e) {
+      failed_ = true;
+      if (law_error_type == nullptr) {
+        e.restore();
+        PyErr_Fetch(&law_error_type, &law_error_value, &law_error_trace);
+      }
+    } catch (const std::exception& e) {
+      failed_ = true;
+      if (law_error_type == nullptr) {
+        PyErr_SetString(PyExc_TypeError, e.what());  // e.g. a result that is not a number
+        PyErr_Fetch(&law_error_type, &law_error_value, &law_error_trace);
+      }
+    }
+  }
+
+  std::string name_;
+  double u_max_;
+  PyObject* f_ = nullptr;
+  double u_ = 0, u_raw_ = 0;
+  bool failed_ = false;
 };
 
 //! A flown run: the run (its log, metrics, acceptance) and the scenario it flew.
@@ -58,6 +161,11 @@ std::shared_ptr<RunHandle> fly(const std::shared_ptr<const ScenarioHandle>& scen
     (void)r->run->record();
     r->run->run();
   }
+  if (law_error_type != nullptr) {  // a Python law raised: raise it here
+    PyErr_Restore(law_error_type, law_error_value, law_error_trace);
+    law_error_type = law_error_value = law_error_trace = nullptr;
+    throw py::error_already_set();
+  }
   return r;
 }
 
@@ -71,6 +179,88 @@ py::array column(const py::object& owner, const RunHandle& r, const std::string&
                         {static_cast<py::ssize_t>(sizeof(double))}, values.data(), owner);
   a.attr("flags").attr("writeable") = false;
   return a;
+}
+
+//! A campaign and what it flew (the runs completed; all of them unless interrupted).
+struct CampaignHandle {
+  std::unique_ptr<afsmc::io::Campaign> campaign;
+  afsmc::io::CampaignResults results;
+  bool interrupted = false;
+  int threads = 1;
+  double wall_time_s = 0;
+};
+
+//! Flies a campaign on `threads` threads with the GIL released. The calling thread waits and
+//! checks for Ctrl-C every 50 ms: on SIGINT no new run starts, the runs in flight finish, and
+//! the handle says it was interrupted (the Python layer raises KeyboardInterrupt with it).
+std::shared_ptr<CampaignHandle> fly_campaign(afsmc::io::CampaignOptions options, int threads) {
+  auto h = std::make_shared<CampaignHandle>();
+  h->campaign = std::make_unique<afsmc::io::Campaign>(std::move(options));
+  h->threads = std::max(1, threads);
+  std::atomic<bool> stop{false}, done{false};
+  std::exception_ptr failure;
+  const auto start = std::chrono::steady_clock::now();
+  {
+    const py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        h->results = afsmc::io::run_campaign(*h->campaign, {0, h->campaign->runs()},
+                                             {h->threads, &stop, nullptr});
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      done = true;
+    });
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      const py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) {  // a KeyboardInterrupt (or another handler's error)
+        PyErr_Clear();
+        stop = true;
+        h->interrupted = true;
+      }
+    }
+    worker.join();
+  }
+  h->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (failure) std::rethrow_exception(failure);
+  return h;
+}
+
+//! The completed runs as runs.csv's columns: index, seed, the drawn values, status,
+//! failure_reason, acceptance_passed, the metrics (numpy arrays; strings as lists).
+py::dict campaign_columns(const CampaignHandle& h) {
+  const afsmc::io::Campaign& c = *h.campaign;
+  std::vector<std::int64_t> index, seed;
+  std::vector<std::uint8_t> passed;
+  std::vector<std::string> status, reason;
+  std::vector<std::vector<double>> drawn(c.vary().size()), metrics(c.metrics().size());
+  h.results.for_each([&](const afsmc::io::RunRecord& r) {
+    index.push_back(r.index);
+    seed.push_back(r.seed);
+    passed.push_back(r.acceptance_passed ? 1 : 0);
+    status.emplace_back(afsmc::io::to_string(r.outcome));
+    reason.push_back(r.reason);
+    for (std::size_t v = 0; v < drawn.size(); ++v)
+      drawn[v].push_back(r.drawn[v]);
+    for (std::size_t m = 0; m < metrics.size(); ++m)
+      metrics[m].push_back(r.metrics[m]);
+  });
+  py::dict out;
+  out["index"] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(index.size()), index.data());
+  out["seed"] = py::array_t<std::int64_t>(static_cast<py::ssize_t>(seed.size()), seed.data());
+  for (std::size_t v = 0; v < drawn.size(); ++v)
+    out[py::str(c.vary()[v].key)] =
+        py::array_t<double>(static_cast<py::ssize_t>(drawn[v].size()), drawn[v].data());
+  out["status"] = status;
+  out["failure_reason"] = reason;
+  out["acceptance_passed"] =
+      py::array_t<std::uint8_t>(static_cast<py::ssize_t>(passed.size()), passed.data())
+          .attr("astype")("bool");
+  for (std::size_t m = 0; m < metrics.size(); ++m)
+    out[py::str(c.metrics()[m].name)] =
+        py::array_t<double>(static_cast<py::ssize_t>(metrics[m].size()), metrics[m].data());
+  return out;
 }
 
 }  // namespace
@@ -125,5 +315,50 @@ PYBIND11_MODULE(_afsmc, m) {
         return afsmc::io::metrics_json(*r.run, r.scenario->read.scenario);
       });
   m.def("run", &fly, py::arg("scenario"));
+
+  afsmc::register_law<PythonLaw>();  // before any scenario is read: controller = "python"
+  m.def(
+      "set_law",
+      [](const std::string& name, const py::object& f) {
+        if (!PyCallable_Check(f.ptr())) throw py::type_error("a law must be callable");
+        const std::lock_guard<std::mutex> lock(python_laws_mutex);
+        PyObject*& slot = python_laws()[name];
+        Py_XDECREF(slot);
+        slot = f.inc_ref().ptr();
+      },
+      py::arg("name"), py::arg("function"));
+
+  py::register_exception<afsmc::io::CampaignError>(m, "CampaignError", PyExc_ValueError);
+  py::class_<CampaignHandle, std::shared_ptr<CampaignHandle>>(m, "CampaignHandle")
+      .def_property_readonly("runs", [](const CampaignHandle& h) { return h.campaign->runs(); })
+      .def_property_readonly("seed", [](const CampaignHandle& h) { return h.campaign->seed(); })
+      .def_property_readonly("interrupted", [](const CampaignHandle& h) { return h.interrupted; })
+      .def_property_readonly("wall_time_s", [](const CampaignHandle& h) { return h.wall_time_s; })
+      .def("columns", &campaign_columns)
+      .def("runs_csv",
+           [](const CampaignHandle& h) { return afsmc::io::runs_csv(*h.campaign, h.results); })
+      .def("summary_json", [](const CampaignHandle& h) {
+        const afsmc::io::CampaignSummary summary =
+            afsmc::io::summarize_campaign(h.results, h.campaign->vary());
+        return afsmc::io::summary_json(*h.campaign, h.results, summary,
+                                       {h.threads, 1, h.wall_time_s, h.interrupted});
+      });
+  m.def(
+      "campaign",
+      [](const std::string& file, std::int64_t runs, const std::vector<std::string>& vary,
+         const std::vector<std::string>& sets, std::optional<std::uint64_t> seed, int threads,
+         const std::vector<std::string>& grid, std::int64_t realizations) {
+        afsmc::io::CampaignOptions o;
+        o.scenario_file = file;
+        o.runs = runs;
+        o.vary = vary;
+        o.sets = sets;
+        o.seed = seed;
+        o.grid = grid;
+        o.realizations = realizations;
+        return fly_campaign(std::move(o), threads);
+      },
+      py::arg("file"), py::arg("runs"), py::arg("vary"), py::arg("sets"), py::arg("seed"),
+      py::arg("threads"), py::arg("grid"), py::arg("realizations"));
   m.attr("__version__") = AFSMC_VERSION;
 }

@@ -9,6 +9,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
@@ -161,3 +162,106 @@ def test_the_gil_is_released_while_the_core_flies():
     # Holding the GIL, the run would stop this loop for its whole duration.
     assert gaps.max() < 0.5 * done["seconds"], (gaps.max(), done["seconds"])
     assert done["result"].status == "finished"
+
+
+def test_a_campaign_is_the_cli_s_byte_for_byte(tmp_path):
+    scenario = SOURCE / "scenarios" / "cart-pole.toml"
+    vary = {"cart_pole.theta0_deg": "uniform(-20, 20)", "cart_pole.true_mass_factor": "choice(1, 2)"}
+    c = afsmc.campaign(scenario, runs=24, vary=vary, threads=2, seed=7)
+    args = [CLI, "campaign", str(scenario), "--runs", "24", "--threads", "1", "--seed", "7",
+            "--no-figures", "--out", str(tmp_path / "cli")]
+    for k, v in vary.items():
+        args += ["--vary", f"{k}={v}"]
+    done = subprocess.run(args, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert c.runs_csv() == (tmp_path / "cli" / "runs.csv").read_text()
+    expected = read_csv_columns(tmp_path / "cli" / "runs.csv")
+    assert c.columns["cart_pole.theta0_deg"].tolist() == expected["cart_pole_theta0_deg"]
+    assert c.columns["final_theta_deg"].tolist() == expected["final_theta_deg"]
+    assert c.passed.tolist() == [v == "1" for v in expected["acceptance_passed_raw"]]
+    assert c.completed == 24 and not c.interrupted
+    assert c.summary["outcomes"]["finished"] == sum(s == "finished" for s in c.columns["status"])
+
+
+def read_csv_columns(path: Path) -> dict:
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    names, values = rows[0], rows[1:]
+    out = {}
+    for i, n in enumerate(names):
+        try:
+            out[n] = [float(r[i]) for r in values]
+        except ValueError:
+            out[n] = [r[i] for r in values]
+    out["acceptance_passed_raw"] = [r[names.index("acceptance_passed")] for r in values]
+    return out
+
+
+def test_bad_campaign_arguments_raise_before_any_run():
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    with pytest.raises(afsmc.CampaignError, match="--runs"):
+        afsmc.campaign(scenario, runs=0)
+    with pytest.raises(afsmc.CampaignError, match="--vary depth.kk1"):
+        afsmc.campaign(scenario, runs=2, vary={"depth.kk1": "uniform(0.1, 0.3)"})
+
+
+def test_a_scenario_from_text_flies_a_campaign():
+    s = afsmc.Scenario.from_toml((SOURCE / "scenarios" / "tora.toml").read_text())
+    c = afsmc.campaign(s, runs=4, vary={"tora.xi0_nd": "uniform(0.5, 1)"}, threads=2)
+    assert c.completed == 4 and c.pass_rate == 1.0
+
+
+def test_ctrl_c_stops_a_campaign_and_keeps_its_finished_runs(tmp_path):
+    script = tmp_path / "interrupt.py"
+    script.write_text(f"""
+import os, signal, threading, afsmc
+threading.Timer(0.6, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    afsmc.campaign({str(SOURCE / "scenarios" / "paper-disturbed.toml")!r}, runs=2000, threads=2)
+except KeyboardInterrupt as e:
+    print("interrupted", e.campaign.completed, e.campaign.runs, e.campaign.interrupted)
+""")
+    t = time.perf_counter()
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          timeout=60, env=os.environ)
+    seconds = time.perf_counter() - t
+    assert done.returncode == 0, done.stderr
+    word, completed, runs, interrupted = done.stdout.split()
+    assert word == "interrupted" and runs == "2000" and interrupted == "True"
+    assert 0 < int(completed) < 2000
+    assert seconds < 10  # stopped, not flown to the end (2000 runs take ≈ 15 s on 2 cores)
+
+
+def test_a_python_law_flies_as_the_built_in_law_it_reproduces():
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    sets = {"simulation.duration_s": 20.0}
+    fixed = afsmc.run(scenario, overrides={**sets, "depth.controller": "fixed",
+                                           "depth.fixed.deflection_deg": 3.0})
+    calls = []
+    u = float(fixed.trajectory["delta_s_cmd"][1])  # 3° in rad, as the fixed law converts it
+
+    def three_degrees(s, e, e_rate, desired_acceleration, ts):
+        calls.append(ts)
+        return u
+
+    mine = afsmc.run(scenario, overrides=sets, controllers={"depth": three_degrees})
+    assert mine.trajectory["delta_s"].tolist() == fixed.trajectory["delta_s"].tolist()
+    assert mine.trajectory["z"].tolist() == fixed.trajectory["z"].tolist()
+    assert len(calls) == round(20.0 / calls[0]) + 1  # every control period, t = 0 … 20 s
+    assert mine.scenario["depth.controller"] == "python"
+
+
+def test_a_python_law_is_saturated_and_its_exception_raised_after_the_run():
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    r = afsmc.run(scenario, overrides={"simulation.duration_s": 5.0},
+                  controllers={"heading": lambda *a: 10.0})  # 10 rad: at the 13.6° limit
+    assert np.allclose(np.degrees(r.trajectory["delta_r_cmd"][1:]), 13.6)
+
+    def broken(s, *rest):
+        raise RuntimeError("the law broke")
+
+    with pytest.raises(RuntimeError, match="the law broke"):
+        afsmc.run(scenario, overrides={"simulation.duration_s": 5.0},
+                  controllers={"depth": broken})
+    with pytest.raises(TypeError):
+        afsmc.run(scenario, controllers={"depth": 3.0})
