@@ -40,7 +40,9 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "Trajectory",
+    "Comparison",
     "campaign",
+    "compare",
     "load_scenario",
     "run",
     "__version__",
@@ -383,3 +385,61 @@ def campaign(scenario: Union[Scenario, str, PathLike], runs: int = 0, vary: Any 
         error.campaign = result
         raise error
     return result
+
+
+class Comparison:
+    """Controllers flown on the same scenario, as ``afsmc compare`` flies them: ``results``
+    maps each controller spec to its :class:`Result`; ``table()`` gives one row per
+    controller (status, passed, and each channel's metrics as metrics.json names them,
+    prefixed with the channel: ``depth_iae_m_s``)."""
+
+    def __init__(self, channels: list[str], results: dict):
+        self.channels = channels
+        self.results = results
+
+    def table(self) -> list[dict]:
+        rows = []
+        for spec, r in self.results.items():
+            row = {"controller": spec, "status": r.status, "passed": r.passed}
+            for c in self.channels:
+                for k, v in r.metrics.get(c, {}).items():
+                    if isinstance(v, (int, float)) and not isinstance(v, bool):
+                        row[f"{c}_{k}"] = v
+            rows.append(row)
+        return rows
+
+    def to_pandas(self):
+        """table() as a pandas DataFrame (pandas is optional: ImportError without it)."""
+        import pandas  # noqa: PLC0415 - optional dependency
+
+        return pandas.DataFrame(self.table()).set_index("controller")
+
+    def __repr__(self) -> str:
+        return f"afsmc.Comparison({', '.join(f'{k}: {r.status}' for k, r in self.results.items())})"
+
+
+def compare(scenario: Union[Scenario, str, PathLike], controllers: Any = ("afsmc", "smc"),
+            overrides: Overrides = None) -> Comparison:
+    """Flies the scenario once per controller spec, as ``afsmc compare --controllers``: a spec
+    names one law for every channel (``"smc"``) or one per channel (``"smc/pid"``: depth, then
+    heading). Every controller's scenario is validated before the first run; each run is the
+    CLI's, bit for bit."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    specs = [c for c in (controllers.split(",") if isinstance(controllers, str) else controllers)
+             if c]
+    if not specs:
+        raise ValueError("name at least one controller, e.g. ['afsmc', 'smc', 'pid']")
+    channels = _afsmc.channel_names(scenario._handle)
+    per_spec = {}
+    for spec in specs:
+        laws = spec.split("/")
+        if len(laws) == 1:
+            laws = laws * len(channels)
+        if len(laws) != len(channels):
+            raise ValueError(f"{spec}: names {len(laws)} controllers for {len(channels)} channels")
+        per_spec[spec] = scenario.with_overrides(
+            [f"{c}.controller={law}" for c, law in zip(channels, laws)])
+    return Comparison(channels, {spec: run(s) for spec, s in per_spec.items()})

@@ -291,6 +291,16 @@ PYBIND11_MODULE(_afsmc, m) {
       .def("to_toml", [](const ScenarioHandle& s) { return afsmc::io::to_toml(s.read.scenario); })
       .def_property_readonly("name", [](const ScenarioHandle& s) { return s.read.scenario.name; })
       .def_property_readonly("file", [](const ScenarioHandle& s) { return s.read.sources.file; });
+  m.def(
+      "channel_names",
+      [](const ScenarioHandle& s) {
+        const std::unique_ptr<afsmc::sim::Run> run = afsmc::io::assemble(s.read);
+        std::vector<std::string> names;
+        for (std::size_t c = 0; c < run->channel_count(); ++c)
+          names.push_back(run->channel(c).name);
+        return names;
+      },
+      py::arg("scenario"));
   m.def("read_scenario", &read_text, py::arg("text"), py::arg("source"), py::arg("overrides"));
   m.def("read_scenario_file", &read_path, py::arg("path"), py::arg("overrides"));
 

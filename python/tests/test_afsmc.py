@@ -265,3 +265,22 @@ def test_a_python_law_is_saturated_and_its_exception_raised_after_the_run():
                   controllers={"depth": broken})
     with pytest.raises(TypeError):
         afsmc.run(scenario, controllers={"depth": 3.0})
+
+
+def test_compare_flies_each_controller_as_the_cli_compare(tmp_path):
+    scenario = SOURCE / "scenarios" / "cart-pole-model-error.toml"
+    c = afsmc.compare(scenario, ["afsmc", "smc"])
+    done = subprocess.run([CLI, "compare", str(scenario), "--controllers", "afsmc,smc",
+                           "--no-figures", "--out", str(tmp_path / "cli")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    for spec in ("afsmc", "smc"):
+        expected = read_csv(tmp_path / "cli" / spec / "trajectory.csv")
+        assert c.results[spec].trajectory["x"].tolist() == expected["x"]
+        assert c.results[spec].scenario["cart.controller"] == spec
+    rows = {r["controller"]: r for r in c.table()}
+    assert rows["smc"]["cart_iae_m_s"] == c.results["smc"].metrics["cart"]["iae_m_s"]
+    with pytest.raises(ValueError, match="names 2 controllers for 1 channels"):
+        afsmc.compare(scenario, ["afsmc/smc"])
+    with pytest.raises(afsmc.ScenarioError, match="cart.controller"):
+        afsmc.compare(scenario, ["afsmc", "bogus"])
