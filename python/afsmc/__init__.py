@@ -29,13 +29,14 @@ from os import PathLike
 from typing import Any, Union
 
 from . import _afsmc
-from ._afsmc import CampaignError, ScenarioError
+from ._afsmc import CampaignError, ParameterError, ScenarioError, core
 
 __version__: str = _afsmc.__version__
 
 __all__ = [
     "CampaignError",
     "CampaignResult",
+    "ParameterError",
     "Result",
     "Scenario",
     "ScenarioError",
@@ -43,6 +44,7 @@ __all__ = [
     "Comparison",
     "campaign",
     "compare",
+    "core",
     "load_scenario",
     "run",
     "__version__",

@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "afsmc/control/afsmc_channel.hpp"
+#include "afsmc/fuzzy/gaussian_partition.hpp"
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign.hpp"
@@ -263,6 +265,110 @@ py::dict campaign_columns(const CampaignHandle& h) {
   return out;
 }
 
+// --- The control core, for loops written in Python ---------------------------------------------
+
+std::vector<double> to_vector(const afsmc::RuleVector& v) {
+  return {v.data(), v.data() + v.size()};
+}
+afsmc::RuleVector to_rules(const std::vector<double>& v, const char* what) {
+  if (v.empty() || v.size() > static_cast<std::size_t>(afsmc::kMaxRules))
+    throw py::value_error(std::string(what) + ": needs 1 to " + std::to_string(afsmc::kMaxRules) +
+                          " values, got " + std::to_string(v.size()));
+  afsmc::RuleVector r(static_cast<Eigen::Index>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    r[static_cast<Eigen::Index>(i)] = v[i];
+  return r;
+}
+
+//! One AFSMC channel (Eqs. (40)–(56)): its parameters, checked once, and its adaptive state.
+struct AfsmcChannel {
+  afsmc::AfsmcParameters parameters;
+  afsmc::AfsmcState state;
+};
+
+void bind_core(py::module_& core) {
+  core.doc() =
+      "The control core for loops written in Python: the fuzzy partition and the AFSMC law.";
+  py::class_<afsmc::GaussianPartition>(core, "GaussianPartition",
+                                       "Gaussian fuzzy sets on s, Eq. (40)")
+      .def(py::init([](const std::vector<double>& centres, const std::vector<double>& widths) {
+             afsmc::GaussianPartition p{to_rules(centres, "centres"), to_rules(widths, "widths")};
+             p.validate();
+             return p;
+           }),
+           py::arg("centres"), py::arg("widths"))
+      .def_static("evenly_spaced", &afsmc::GaussianPartition::evenly_spaced, py::arg("rules"),
+                  py::arg("s_max"), "n sets evenly over [-s_max, s_max], widths the spacing")
+      .def_property_readonly("centres",
+                             [](const afsmc::GaussianPartition& p) { return to_vector(p.centres); })
+      .def_property_readonly("widths",
+                             [](const afsmc::GaussianPartition& p) { return to_vector(p.widths); })
+      .def("__len__", &afsmc::GaussianPartition::size)
+      .def(
+          "membership",
+          [](const afsmc::GaussianPartition& p, int r, double s) {
+            if (r < 0 || r >= p.size()) throw py::index_error("no rule " + std::to_string(r));
+            return p.membership(r, s);
+          },
+          py::arg("rule"), py::arg("s"), "mu_r(s) = exp(-((s - c_r)/sigma_r)^2), Eq. (40)")
+      .def(
+          "firing_strengths",
+          [](const afsmc::GaussianPartition& p, double s) {
+            const afsmc::RuleVector w = p.firing_strengths(s);
+            return py::array_t<double>(w.size(), w.data());
+          },
+          py::arg("s"), "normalized firing strengths w_r = mu_r / sum mu, Eq. (42)");
+
+  py::class_<AfsmcChannel>(core, "AfsmcChannel",
+                           "the AFSMC law of one channel: u = B^T w(s) - d kappa sgn(s), "
+                           "Eqs. (48)-(56), with its adaptive state")
+      .def(py::init([](const afsmc::GaussianPartition& partition, const std::vector<double>& b0,
+                       double alpha1, double alpha2, double kappa0, double direction, double u_max,
+                       double boundary_layer, double b_min, double b_max,
+                       bool freeze_on_saturation) {
+             AfsmcChannel c;
+             afsmc::AfsmcParameters& p = c.parameters;
+             p.partition = partition;
+             p.b0 = to_rules(b0, "b0");
+             p.alpha1 = alpha1;
+             p.alpha2 = alpha2;
+             p.kappa0 = kappa0;
+             p.direction = direction;
+             p.u_max = u_max;
+             p.boundary_layer = boundary_layer;
+             p.b_min = b_min;
+             p.b_max = b_max;
+             p.freeze_on_saturation = freeze_on_saturation;
+             p.validate();
+             c.state = afsmc::initial_state(p);
+             return c;
+           }),
+           py::arg("partition"), py::arg("b0"), py::arg("alpha1") = 10.0, py::arg("alpha2") = 8.0,
+           py::arg("kappa0") = 0.0, py::arg("direction") = 1.0,
+           py::arg("u_max") = afsmc::AfsmcParameters::kInf, py::arg("boundary_layer") = 0.0,
+           py::arg("b_min") = -afsmc::AfsmcParameters::kInf,
+           py::arg("b_max") = afsmc::AfsmcParameters::kInf, py::arg("freeze_on_saturation") = false)
+      .def(
+          "step",
+          [](AfsmcChannel& c, double s, double Ts) {
+            const afsmc::AfsmcOutput o = afsmc::step(c.parameters, c.state, s, Ts);
+            py::dict out;
+            out["u"] = o.u;
+            out["u_unsaturated"] = o.u_unsaturated;
+            out["u_fuzzy"] = o.u_fuzzy;
+            out["u_switching"] = o.u_switching;
+            out["adapted"] = o.adapted;
+            out["valid"] = o.valid;
+            return out;
+          },
+          py::arg("s"), py::arg("Ts"),
+          "one control period: the command for [t, t + Ts) and B, kappa advanced over it")
+      .def_property_readonly("b_hat",
+                             [](const AfsmcChannel& c) { return to_vector(c.state.b_hat); })
+      .def_property_readonly("kappa_hat", [](const AfsmcChannel& c) { return c.state.kappa_hat; })
+      .def_property_readonly("u", [](const AfsmcChannel& c) { return c.state.u; });
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_afsmc, m) {
@@ -286,6 +392,10 @@ PYBIND11_MODULE(_afsmc, m) {
       PyErr_SetObject(scenario_error.ptr(), error.ptr());
     }
   });
+
+  py::register_exception<afsmc::ParameterError>(m, "ParameterError", PyExc_ValueError);
+  py::module_ core = m.def_submodule("core");
+  bind_core(core);
 
   py::class_<ScenarioHandle, std::shared_ptr<ScenarioHandle>>(m, "ScenarioHandle")
       .def("to_toml", [](const ScenarioHandle& s) { return afsmc::io::to_toml(s.read.scenario); })

@@ -284,3 +284,43 @@ def test_compare_flies_each_controller_as_the_cli_compare(tmp_path):
         afsmc.compare(scenario, ["afsmc/smc"])
     with pytest.raises(afsmc.ScenarioError, match="cart.controller"):
         afsmc.compare(scenario, ["afsmc", "bogus"])
+
+
+def test_the_core_s_afsmc_channel_replays_the_run_s_depth_law():
+    s = afsmc.load_scenario(SOURCE / "scenarios" / "paper-nominal.toml",
+                            overrides={"simulation.log_period_s": 0.01,
+                                       "simulation.duration_s": 20.0})
+    tr = afsmc.run(s).trajectory
+    partition = afsmc.core.GaussianPartition.evenly_spaced(s["depth.afsmc.rules"],
+                                                           s["depth.afsmc.s_max"])
+    law = afsmc.core.AfsmcChannel(partition, s["depth.afsmc.b0"],
+                                  alpha1=s["depth.afsmc.alpha1"], alpha2=s["depth.afsmc.alpha2"],
+                                  kappa0=s["depth.afsmc.kappa0"],
+                                  direction=s["depth.afsmc.direction"],
+                                  u_max=math.radians(s["vehicle.fin_limit_deg"]))
+    ts = s["simulation.control_period_s"]
+    commands, kappas, singletons = [], [], []
+    for sk in tr["s_pitch"][:-1]:  # one logged row per control period
+        kappas.append(law.kappa_hat)
+        commands.append(law.step(float(sk), ts)["u"])
+        singletons.append(law.b_hat)
+    # Row k logs the command of step k, the κ̂ it used, and B̂ after the step (docs/outputs.md).
+    assert commands == tr["delta_s_cmd"][:-1].tolist()
+    assert kappas == tr["kappa_pitch"][:-1].tolist()
+    for r in range(len(partition)):
+        assert [b[r] for b in singletons] == tr[f"b_pitch_{r}"][:-1].tolist()
+
+
+def test_the_core_s_partition_and_its_checks():
+    p = afsmc.core.GaussianPartition.evenly_spaced(6, 1.0)
+    assert len(p) == 6 and p.centres[0] == -1.0 and p.centres[-1] == 1.0
+    for s in (-5.0, -0.3, 0.0, 0.7, 40.0, math.inf):
+        w = p.firing_strengths(s)
+        assert w.shape == (6,) and abs(w.sum() - 1.0) < 1e-15 and (w >= 0).all()
+    assert p.membership(0, -1.0) == 1.0
+    with pytest.raises(afsmc.ParameterError, match="b0"):
+        afsmc.core.AfsmcChannel(p, [0.0] * 5)
+    with pytest.raises(ValueError, match="alpha1"):
+        afsmc.core.AfsmcChannel(p, [0.0] * 6, alpha1=-1.0)
+    with pytest.raises(ValueError):
+        afsmc.core.GaussianPartition([0.0, 1.0], [1.0, -1.0])
