@@ -2,6 +2,7 @@
 // the same reader as the CLI (afsmc_io/scenario_file.hpp), runs are the same sim::Run the CLI
 // flies (io::assemble), and the trajectory is the run's own in-memory log (sim::Run::record),
 // handed to numpy without a copy. The Pythonic layer is python/afsmc/__init__.py.
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -24,6 +25,8 @@
 #include "afsmc/control/afsmc_channel.hpp"
 #include "afsmc/fuzzy/gaussian_partition.hpp"
 #include "afsmc/laws/builtin_laws.hpp"
+#include "afsmc/plant/remus100.hpp"
+#include "afsmc/plant/trim.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
@@ -367,6 +370,41 @@ void bind_core(py::module_& core) {
                              [](const AfsmcChannel& c) { return to_vector(c.state.b_hat); })
       .def_property_readonly("kappa_hat", [](const AfsmcChannel& c) { return c.state.kappa_hat; })
       .def_property_readonly("u", [](const AfsmcChannel& c) { return c.state.u; });
+
+  py::class_<afsmc::remus::Remus100>(
+      core, "Remus100",
+      "the REMUS 100's 6-DOF model (Prestero 2001's coefficients): state x = [u v w p q r x y z "
+      "phi theta psi] (body velocities [m/s, rad/s], NED position [m], Euler angles [rad]), "
+      "fins [delta_s, delta_r] [rad]")
+      .def(py::init([](double fin_coefficient_factor) {
+             return afsmc::remus::Remus100({}, fin_coefficient_factor);
+           }),
+           py::arg("fin_coefficient_factor") = 1.0)
+      .def(
+          "derivative",
+          [](const afsmc::remus::Remus100& plant, const afsmc::remus::State& x,
+             const afsmc::remus::FinVector& fins, const Eigen::Vector3d& current_ned) {
+            return afsmc::remus::State(plant.derivative(x, fins, current_ned));
+          },
+          py::arg("x"), py::arg("fins"), py::arg("current_ned") = Eigen::Vector3d::Zero(),
+          "dx/dt at x with the fins at `fins` in an ocean current current_ned [m/s, NED]")
+      .def(
+          "trim",
+          [](const afsmc::remus::Remus100& plant, double heading) {
+            afsmc::remus::TrimOptions o;
+            o.heading = heading;
+            const afsmc::remus::TrimResult t = afsmc::remus::solve_trim(plant, o);
+            py::dict out;
+            out["state"] = afsmc::remus::State(t.state);
+            out["fins"] = afsmc::remus::FinVector(t.fins);
+            out["residual"] = t.residual;
+            out["iterations"] = t.iterations;
+            out["converged"] = t.converged;
+            return out;
+          },
+          py::arg("heading") = 0.0,
+          "straight-and-level trim at the constant thrust (afsmc trim): state, fins, residual")
+      .def_property_readonly("mass_matrix", &afsmc::remus::Remus100::mass_matrix);
 }
 
 }  // namespace

@@ -324,3 +324,27 @@ def test_the_core_s_partition_and_its_checks():
         afsmc.core.AfsmcChannel(p, [0.0] * 6, alpha1=-1.0)
     with pytest.raises(ValueError):
         afsmc.core.GaussianPartition([0.0, 1.0], [1.0, -1.0])
+
+
+def test_the_core_s_remus_trims_as_the_cli_and_its_derivative_vanishes_there():
+    vehicle = afsmc.core.Remus100()
+    t = vehicle.trim()
+    assert t["converged"] and t["residual"] < 1e-12
+    x, fins = t["state"], t["fins"]
+    assert x.shape == (12,) and fins.shape == (2,)
+    assert np.abs(vehicle.derivative(x, fins)[:6]).max() < 1e-12
+    printed = subprocess.run([CLI, "trim"], capture_output=True, text=True).stdout
+    assert f"u     = {x[0]:8.4f} m/s" in printed
+    assert f"delta_s = {math.degrees(fins[0]):8.3f} deg" in printed
+    # The fins move the vehicle: a stern-plane step pitches the nose down (+δs → q < 0).
+    kicked = vehicle.derivative(x, fins + np.array([0.05, 0.0]))
+    assert kicked[4] < 0
+    # A current changes the forces (through the relative velocity), not the kinematics of the
+    # absolute velocity: the position rates stay, the accelerations change.
+    still = vehicle.derivative(x, fins)
+    assert np.array_equal(vehicle.derivative(x, fins, np.zeros(3)), still)
+    flowing = vehicle.derivative(x, fins, current_ned=np.array([0.5, 0.0, 0.0]))
+    assert np.array_equal(flowing[6:9], still[6:9])
+    assert np.abs(flowing[:6] - still[:6]).max() > 1e-3
+    with pytest.raises(afsmc.ParameterError, match="fin_coefficient_factor"):
+        afsmc.core.Remus100(fin_coefficient_factor=-1.0)
