@@ -348,3 +348,19 @@ def test_the_core_s_remus_trims_as_the_cli_and_its_derivative_vanishes_there():
     assert np.abs(flowing[:6] - still[:6]).max() > 1e-3
     with pytest.raises(afsmc.ParameterError, match="fin_coefficient_factor"):
         afsmc.core.Remus100(fin_coefficient_factor=-1.0)
+
+
+def test_the_docs_and_type_stubs_name_what_the_module_has():
+    import re
+
+    from afsmc import _afsmc
+
+    for f in (afsmc.run, afsmc.load_scenario, afsmc.campaign, afsmc.compare):
+        assert f.__doc__ and len(f.__doc__) > 100, f
+    stub = (Path(afsmc.__file__).parent / "_afsmc.pyi").read_text()
+    names = re.findall(r"^(?:def|class) (\w+)", stub, flags=re.M)
+    assert len(names) > 10
+    for name in names:
+        assert hasattr(_afsmc, name), name
+    for name in re.findall(r"^    class (\w+)", stub, flags=re.M):
+        assert hasattr(_afsmc.core, name), name
