@@ -77,3 +77,23 @@ class core:
         def derivative(self, x: npt.ArrayLike, fins: npt.ArrayLike,
                        current_ned: npt.ArrayLike = ...) -> npt.NDArray[np.float64]: ...
         def trim(self, heading: float = 0.0) -> dict[str, Any]: ...
+
+    class OceanCurrent:
+        velocity_ned: npt.NDArray[np.float64]
+        speed: float
+        horizontal_angle: float
+        vertical_angle: float
+        @staticmethod
+        def constant(speed: float, horizontal_angle: float = 0.0,
+                     vertical_angle: float = 0.0) -> "core.OceanCurrent": ...
+        @staticmethod
+        def gauss_markov(mu0: float, noise_intensity: float, mean: float = 0.0,
+                         initial: float = 0.0, minimum: float = ..., maximum: float = ...,
+                         horizontal_angle: float = 0.0, vertical_angle: float = 0.0,
+                         seed: int = 0) -> "core.OceanCurrent": ...
+        def advance(self, h: float) -> None: ...
+
+    @staticmethod
+    def pitch_surface(k1: float, k2: float, u0: float) -> npt.NDArray[np.float64]: ...
+    @staticmethod
+    def yaw_surface(lam: float) -> npt.NDArray[np.float64]: ...

@@ -23,10 +23,12 @@
 #include <vector>
 
 #include "afsmc/control/afsmc_channel.hpp"
+#include "afsmc/disturbance/ocean_current.hpp"
 #include "afsmc/fuzzy/gaussian_partition.hpp"
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/plant/remus100.hpp"
 #include "afsmc/plant/trim.hpp"
+#include "afsmc/surface/remus_surfaces.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
@@ -405,6 +407,52 @@ void bind_core(py::module_& core) {
           py::arg("heading") = 0.0,
           "straight-and-level trim at the constant thrust (afsmc trim): state, fins, residual")
       .def_property_readonly("mass_matrix", &afsmc::remus::Remus100::mass_matrix);
+
+  const auto coefficients = [](const afsmc::LinearSurface& surface) {
+    return Eigen::VectorXd(surface.coefficients);
+  };
+  core.def(
+      "pitch_surface",
+      [=](double k1, double k2, double u0) {
+        return coefficients(afsmc::pitch_surface(k1, k2, u0));
+      },
+      py::arg("k1"), py::arg("k2"), py::arg("u0"),
+      "Eq. (80)'s coefficients a: s_p = a . [z_d - z, theta_d - theta, q_d - q]");
+  core.def(
+      "yaw_surface", [=](double lambda) { return coefficients(afsmc::yaw_surface(lambda)); },
+      py::arg("lam"), "Eq. (86)'s coefficients a: s_y = a . [ssa(psi_d - psi), r_d - r]");
+
+  py::class_<afsmc::OceanCurrent>(core, "OceanCurrent",
+                                  "the ocean current: constant, or the paper's Gauss-Markov "
+                                  "speed (Eq. (87)) with fixed or random direction angles")
+      .def_static(
+          "constant",
+          [](double speed, double horizontal_angle, double vertical_angle) {
+            return afsmc::OceanCurrent(
+                afsmc::ConstantCurrent{speed, horizontal_angle, vertical_angle});
+          },
+          py::arg("speed"), py::arg("horizontal_angle") = 0.0, py::arg("vertical_angle") = 0.0)
+      .def_static(
+          "gauss_markov",
+          [](double mu0, double noise_intensity, double mean, double initial, double minimum,
+             double maximum, double horizontal_angle, double vertical_angle, std::uint64_t seed) {
+            afsmc::GaussMarkovCurrent m;
+            m.speed = {mu0, noise_intensity, mean, initial, minimum, maximum};
+            m.horizontal_angle = horizontal_angle;
+            m.vertical_angle = vertical_angle;
+            return afsmc::OceanCurrent(m, seed);
+          },
+          py::arg("mu0"), py::arg("noise_intensity"), py::arg("mean") = 0.0,
+          py::arg("initial") = 0.0, py::arg("minimum") = -afsmc::GaussMarkovParameters::kInf,
+          py::arg("maximum") = afsmc::GaussMarkovParameters::kInf,
+          py::arg("horizontal_angle") = 0.0, py::arg("vertical_angle") = 0.0, py::arg("seed") = 0)
+      .def("advance", &afsmc::OceanCurrent::advance, py::arg("h"),
+           "advances the random processes by h [s]")
+      .def_property_readonly("velocity_ned",
+                             [](const afsmc::OceanCurrent& c) { return c.velocity_ned(); })
+      .def_property_readonly("speed", &afsmc::OceanCurrent::speed)
+      .def_property_readonly("horizontal_angle", &afsmc::OceanCurrent::horizontal_angle)
+      .def_property_readonly("vertical_angle", &afsmc::OceanCurrent::vertical_angle);
 }
 
 }  // namespace

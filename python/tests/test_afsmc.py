@@ -364,3 +364,33 @@ def test_the_docs_and_type_stubs_name_what_the_module_has():
         assert hasattr(_afsmc, name), name
     for name in re.findall(r"^    class (\w+)", stub, flags=re.M):
         assert hasattr(_afsmc.core, name), name
+
+
+def test_the_core_s_surfaces_are_eqs_80_and_86():
+    k1, k2, u0 = 0.1, 0.8, 1.5
+    a = afsmc.core.pitch_surface(k1, k2, u0)
+    # s_p = q~ + (k2 + k1·u0)·θ~ − k1·k2·z~ (Eq. (80)), over [z~, θ~, q~].
+    assert np.allclose(a, [-k1 * k2, k2 + k1 * u0, 1.0], rtol=0, atol=1e-15)
+    assert np.allclose(afsmc.core.yaw_surface(0.4), [0.4, 1.0], rtol=0, atol=1e-15)
+    with pytest.raises(afsmc.ParameterError, match="u0"):
+        afsmc.core.pitch_surface(k1, k2, 0.0)
+
+
+def test_the_core_s_ocean_current():
+    c = afsmc.core.OceanCurrent.constant(0.5, math.radians(30), math.radians(10))
+    v = c.velocity_ned
+    h = 0.5 * math.cos(math.radians(10))
+    assert np.allclose(v, [h * math.cos(math.radians(30)), h * math.sin(math.radians(30)),
+                           0.5 * math.sin(math.radians(10))], rtol=0, atol=1e-15)
+    params = dict(mu0=0.1, noise_intensity=0.05, mean=0.3, initial=0.3, minimum=0.0,
+                  maximum=0.5)
+    a, b, other = (afsmc.core.OceanCurrent.gauss_markov(**params, seed=s) for s in (1, 1, 2))
+    speeds = {0: [], 1: [], 2: []}
+    for _ in range(2000):
+        for k, current in enumerate((a, b, other)):
+            current.advance(0.1)
+            speeds[k].append(current.speed)
+    assert speeds[0] == speeds[1] and speeds[0] != speeds[2]  # the seed decides, and only it
+    assert 0.0 <= min(speeds[0]) and max(speeds[0]) <= 0.5
+    with pytest.raises(afsmc.ParameterError):
+        afsmc.core.OceanCurrent.constant(-1.0)
