@@ -353,6 +353,7 @@ struct BenchmarkCampaign {
   const char* metrics;   // runs.csv's metric columns
   const char* envelope;  // envelope.csv's header
   const char* figures;   // the figure names, in order
+  const char* duration;  // a --set of the run's length
 };
 
 class BenchmarkCampaigns : public ::testing::TestWithParam<BenchmarkCampaign> {};
@@ -363,6 +364,7 @@ TEST_P(BenchmarkCampaigns, RecordTheirOwnChannelsDeterministically) {
   o.scenario_file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / b.scenario;
   o.runs = 6;
   o.vary = {b.vary};
+  o.sets = {b.duration};  // short: what is tested is the records, not the flights
   const Campaign c(o);
   const auto one = afsmc::io::run_campaign(c, {0, 6}, {1});
   const auto two = afsmc::io::run_campaign(c, {0, 6}, {2});
@@ -417,20 +419,21 @@ INSTANTIATE_TEST_SUITE_P(
             "position_actuator_variation_N_m_per_s,position_high_frequency_power_N2_m2,"
             "position_saturation_fraction,final_position_error_m",
             "t,r_m_min,r_m_p5,r_m_p50,r_m_p95,r_m_max,runs,quantile_runs",
-            "common histograms_position scatter_1 envelope_position"},
+            "common histograms_position scatter_1 envelope_position", "simulation.duration_s=5"},
         BenchmarkCampaign{"cart-pole.toml", "cart_pole.theta0_deg=uniform(-15,15)",
                           "cart_iae_m_s,cart_settling_time_s,cart_steady_state_error_m,"
                           "cart_actuator_variation_N_per_s,cart_high_frequency_power_N2,"
                           "cart_saturation_fraction,final_cart_error_m,final_theta_deg",
                           "t,x_m_min,x_m_p5,x_m_p50,x_m_p95,x_m_max,runs,quantile_runs",
-                          "common histograms_cart scatter_1 envelope_cart"},
+                          "common histograms_cart scatter_1 envelope_cart",
+                          "simulation.duration_s=5"},
         BenchmarkCampaign{
             "tora.toml", "tora.xi0_nd=uniform(0.5,1.5)",
             "platform_iae_nd_s,platform_settling_time_s,platform_steady_state_error_nd,"
             "platform_actuator_variation_nd_per_s,platform_high_frequency_power_nd2,"
             "platform_saturation_fraction,final_platform_error_nd",
             "t,xi_nd_min,xi_nd_p5,xi_nd_p50,xi_nd_p95,xi_nd_max,runs,quantile_runs",
-            "common histograms_platform scatter_1 envelope_platform"}));
+            "common histograms_platform scatter_1 envelope_platform", "simulation.duration_s=20"}));
 
 TEST(EnvelopeAccumulator, ExactMinMaxOverAllRunsQuantilesOverTheFirstIndicesAnyOrder) {
   constexpr std::int64_t n = afsmc::io::EnvelopeAccumulator::kQuantileRuns + 500;
