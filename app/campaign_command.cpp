@@ -176,6 +176,9 @@ int run_campaign_command(const CampaignCommand& command) {
       command.out.empty()
           ? fs::path("out") / ("campaign-" + io::safe_folder_name(campaign->name(), "scenario"))
           : command.out;
+  // SIGINT/SIGTERM are caught from before the staging folder exists: an interrupt always ends in
+  // a published folder of the finished runs (perhaps none), never in a stray staging folder.
+  StopSignalGuard stop_signals;
   // Rank 0 takes the output folder before any run (a busy or unwritable one stops everything
   // now); every rank writes into its staging folder, which is published at the end.
   std::unique_ptr<io::OutputFolder> folder;
@@ -206,7 +209,6 @@ int run_campaign_command(const CampaignCommand& command) {
   const int threads = command.threads > 0 ? command.threads : default_threads(group);
   const io::RunRange range = io::block_of(campaign->runs(), group.rank(), group.size());
 
-  StopSignalGuard stop_signals;
   std::atomic<std::int64_t> completed{0};
   io::CampaignResults results;
   std::string error;
@@ -297,6 +299,7 @@ int run_sweep_command(const SweepCommand& command) {
       command.out.empty()
           ? fs::path("out") / ("sweep-" + io::safe_folder_name(command.scenario_name, "scenario"))
           : command.out;
+  StopSignalGuard stop_signals;  // before the staging folder exists, as in the campaign
   std::unique_ptr<io::OutputFolder> folder;
   try {
     folder = std::make_unique<io::OutputFolder>(out);
@@ -308,7 +311,6 @@ int run_sweep_command(const SweepCommand& command) {
   const fs::path staging = io::OutputFolder::staging_for(out);
   const int threads =
       command.threads > 0 ? command.threads : std::max(1, tbb::info::default_concurrency());
-  StopSignalGuard stop_signals;
   std::vector<io::CampaignResults> results(campaigns.size());
   try {
     const Clock::time_point start = Clock::now();

@@ -15,6 +15,10 @@ function(afsmc_add_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# afsmc::make_run compiled once for the tests that fly scenarios (tests/support/test_runs.hpp).
+add_library(afsmc_test_runs STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_runs.cpp)
+target_link_libraries(afsmc_test_runs PUBLIC afsmc::sim PRIVATE afsmc_build_flags)
+
 add_subdirectory(core)
 
 add_subdirectory(plant)
@@ -24,12 +28,12 @@ add_subdirectory(io)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 
-# The installed core, consumed by an outside project through find_package(afsmc).
-# A sanitizer build installs sanitized static libraries: the consumer links with the same flags.
-set(consumer_flags "")
-if(AFSMC_SANITIZE)
-  set(consumer_flags "-fsanitize=address,undefined")
+# The installed core, consumed by an outside project through find_package(afsmc). A packaging
+# test: the release build runs it; the sanitizer build's libraries are never installed, and the
+# code they hold is under the sanitizers in every other test.
+if(NOT AFSMC_SANITIZE)
+  add_test(NAME install_consumer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+  set_tests_properties(install_consumer PROPERTIES COST 30)
 endif()
-add_test(NAME install_consumer
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.sh ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install_consumer "${consumer_flags}")

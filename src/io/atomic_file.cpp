@@ -1,7 +1,7 @@
 #include "afsmc_io/atomic_file.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
+#include <unistd.h>  // getpid
 
 #include <cerrno>
 #include <cstdio>
@@ -19,7 +19,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     throw std::runtime_error(
         fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
   const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  // Flushed to the kernel, not fsync'ed: the guarantee is against the process ending (a kill,
+  // ENOSPC, a file-size limit), not against the machine losing power (docs/decisions.md).
+  const bool flushed = std::fflush(f) == 0;
   const bool closed = std::fclose(f) == 0;
   std::error_code ec;
   if (!written || !flushed || !closed) {

@@ -40,7 +40,7 @@ add_test(NAME cli.reproducible_outputs
 # The main job, as a user runs it: all four cases, figures and summary.
 add_test(NAME cli.paper
          COMMAND ${expect} 0 "robust-disturbed \\| finished" $<TARGET_FILE:afsmc> paper --out ${CMAKE_CURRENT_BINARY_DIR}/paper)
-set_tests_properties(cli.paper PROPERTIES TIMEOUT 600)
+set_tests_properties(cli.paper PROPERTIES TIMEOUT 600 COST 50)
 add_test(NAME cli.trim COMMAND ${expect} 0 "delta_s = +-9\\.338 deg" $<TARGET_FILE:afsmc> trim)
 add_test(NAME cli.trim_bad_coefficient
          COMMAND ${expect} 2 "vehicle\\.coefficients\\.Bb: unknown REMUS 100 coefficient.*did you mean \"B" $<TARGET_FILE:afsmc> trim --set vehicle.coefficients.Bb=300)
@@ -106,5 +106,10 @@ if(NOT AFSMC_SANITIZE AND AFSMC_BUILD_EXAMPLES)
   add_test(NAME cli.readme_commands
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands.sh ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_commands)
-  set_tests_properties(cli.readme_commands PROPERTIES TIMEOUT 600)
+  set_tests_properties(cli.readme_commands PROPERTIES TIMEOUT 600 COST 100)
 endif()
+
+# ctest starts tests in decreasing COST (its measured times once a tree has run them): the long
+# ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
+set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
+                     scripts.benchmark_sweeps PROPERTIES COST 20)

@@ -16,17 +16,25 @@ test ! -e d/figures || fail "figures of the previous run were left beside the ne
 grep -q 'duration_s = 5.0' d/scenario.resolved.toml || fail "not the second run's outputs"
 test -z "$(ls -A . | grep -v '^d$' | grep -v '^\.d\.lock$')" || fail "left behind: $(ls -A .)"
 
-# A second process on the same folder fails at once, and the first one's outputs are whole.
-"$afsmc" campaign "$scenario" --runs 250 --threads 1 --no-figures --out c --set simulation.duration_s=20 > c.log 2>&1 &
+# A second process on the same folder fails at once, and the first one's outputs are whole. The
+# first is a campaign too long to finish in any build, stopped by SIGINT once the second has been
+# refused (exit 130, its finished runs published): the window does not depend on the build's speed.
+"$afsmc" campaign "$scenario" --runs 1000000 --threads 1 --no-figures --out c --set simulation.duration_s=20 > c.log 2>&1 &
 first=$!
-for _ in $(seq 1 50); do [ -d .c.staging ] && break; sleep 0.1; done
+for _ in $(seq 1 100); do [ -d .c.staging ] && break; sleep 0.1; done
 test -d .c.staging || fail "the campaign did not start writing"
 out=$("$afsmc" run "$scenario" --out c --no-figures 2>&1); status=$?
 test "$status" -eq 2 || fail "a second process on a busy folder exited $status: $out"
 grep -q "another afsmc process is writing this output folder" <<<"$out" || fail "message: $out"
-wait "$first" || fail "the campaign failed: $(cat c.log)"
+kill -0 "$first" 2>/dev/null || fail "the campaign ended before the second process was refused"
+# The SIGINT handler is installed before the first run; .c.staging exists only after that.
+kill -INT "$first"
+wait "$first"; status=$?
+test "$status" -eq 130 || fail "the interrupted campaign exited $status: $(cat c.log)"
 test -f c/runs.csv && test -f c/summary.json || fail "the campaign's outputs are incomplete"
-test "$(wc -l < c/runs.csv)" -eq 251 || fail "runs.csv is not the campaign's"
+completed=$(sed -n 's/^  "completed": \([0-9]*\),$/\1/p' c/summary.json)
+test "$(wc -l < c/runs.csv)" -eq $((completed + 1)) || fail "runs.csv is not the campaign's"
+test ! -e .c.staging || fail "the interrupted campaign left its staging folder"
 
 # SIGKILL mid-way: nothing complete-looking at the target; the next run cleans the leftovers.
 "$afsmc" campaign "$scenario" --runs 5000 --threads 1 --no-figures --keep-runs --out k --set simulation.duration_s=20 > /dev/null 2>&1 &

@@ -3,4 +3,5 @@ afsmc_add_test(core_tests
           reduced_pitch_test.cpp pid_test.cpp integral_smc_test.cpp laws_test.cpp reference_signal_test.cpp
           chain_surface_test.cpp)
 afsmc_add_test(fuzzylite_oracle_test SOURCES fuzzylite_oracle_test.cpp LIBS fuzzylite)
-afsmc_add_test(no_alloc_test SOURCES no_alloc_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+afsmc_add_test(no_alloc_test SOURCES no_alloc_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+               LIBS afsmc_test_runs)

@@ -10,11 +10,11 @@
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
-#include "afsmc/make_run.hpp"
 #include "afsmc/plant/reduced_pitch_model.hpp"
 #include "afsmc/remus/sensor_noise.hpp"
 #include "afsmc/surface/remus_surfaces.hpp"
 #include "allocation_counter.hpp"
+#include "test_runs.hpp"
 
 namespace {
 
@@ -92,7 +92,7 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
     r.heading.laws.controller = heading;
     r.depth.outer_loop("pid")->outer_integral_gain = 0.05;
     r.depth.laws.get<afsmc::PidLaw>().ti_s = 5.0;
-    const auto sim = afsmc::make_run(s);
+    const auto sim = afsmc::test::make_run(s);
     int steps = 0;
     const long n = allocations_during([&] {
       while (steps < 1000 && sim->step())
@@ -117,7 +117,7 @@ TEST(NoAllocation, BenchmarkStepsOnTheirChainSurfaces) {
             if constexpr (requires { chain_channel(c); }) chain_channel(c).laws.controller = law;
           },
           s.config);
-      const auto sim = afsmc::make_run(s);
+      const auto sim = afsmc::test::make_run(s);
       int steps = 0;
       const long n = allocations_during([&] {
         while (steps < 1000 && sim->step())

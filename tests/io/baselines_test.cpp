@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc_io/acceptance.hpp"
@@ -71,6 +72,7 @@ TEST(Baselines, IntegralSmcMeetsTheAcceptanceOnBothPaperCases) {
 // cases with a smooth fin (pure SMC: stern-plane TV of 600-1400 deg/s, docs/results.md), and
 // leaves the steady heading offset the adaptive law learns away in calm water.
 TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
+  FlownRun calm, learnt;  // robust-nominal: the SMC and the AFSMC
   for (const char* name : {"robust-nominal", "robust-disturbed"}) {
     const afsmc::Scenario s = afsmc::io::load_scenario(
         fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (std::string(name) + ".toml"), {});
@@ -83,6 +85,10 @@ TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
     EXPECT_GT(depth.get<afsmc::SmcLaw>().boundary_layer, 0.0);
     const FlownRun smc = fly(name, {"depth.controller=smc", "heading.controller=smc"});
     const FlownRun adaptive = fly(name, {});
+    if (std::string_view(name) == "robust-nominal") {
+      calm = smc;
+      learnt = adaptive;
+    }
     EXPECT_TRUE(smc.acceptance.passed()) << name << ": " << describe(smc);
     EXPECT_LT(afsmc::rad2deg(smc.depth.total_variation_rate), 5.0) << name;
     EXPECT_LT(afsmc::rad2deg(smc.heading.total_variation_rate), 15.0) << name;
@@ -91,8 +97,6 @@ TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
     EXPECT_LT(adaptive.heading.iae, 0.9 * smc.heading.iae) << name;
     EXPECT_LT(adaptive.heading.total_variation_rate, smc.heading.total_variation_rate) << name;
   }
-  const FlownRun calm = fly("robust-nominal", {"depth.controller=smc", "heading.controller=smc"});
-  const FlownRun learnt = fly("robust-nominal", {});
   EXPECT_GT(afsmc::rad2deg(calm.heading.steady_state_error), 0.05);
   EXPECT_LT(std::abs(afsmc::rad2deg(learnt.heading.steady_state_error)), 0.01);
 }

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "afsmc/make_run.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
 namespace {

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string_view>
+#include <utility>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/random.hpp"
@@ -41,6 +44,14 @@ Matrix12d numerical_jacobian(const Remus100& plant, const State& x, const FinVec
   return jacobian;
 }
 
+//! The eigenvalues λ = tr/2 ± √(tr²/4 − det) of a 2×2 matrix with real ones (tr²/4 > det).
+std::pair<double, double> real_eigenvalues(const Eigen::Matrix2d& a) {
+  const double half_trace = a.trace() / 2, discriminant = half_trace * half_trace - a.determinant();
+  EXPECT_GT(discriminant, 0.0);
+  const double root = std::sqrt(std::max(discriminant, 0.0));
+  return {half_trace - root, half_trace + root};
+}
+
 State straight_running(double u) {
   State x = State::Zero();
   x[StateIndex::u] = u;
@@ -51,8 +62,8 @@ TEST(Remus100, MassMatrixIsSymmetricPositiveDefiniteAndInvertedOnce) {
   const Remus100 plant;
   const Matrix6d& m = plant.mass_matrix();
   EXPECT_EQ((m - m.transpose()).cwiseAbs().maxCoeff(), 0.0);
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(m);
-  EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
+  // Symmetric, so positive definite exactly when its Cholesky factorization exists.
+  EXPECT_EQ(Eigen::LLT<Matrix6d>(m).info(), Eigen::Success);
   EXPECT_LT((m * plant.inverse_mass_matrix() - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
   // Entries of the mass matrix of docs/plant.md ("Structure of the equations").
   const Remus100Coefficients c;
@@ -320,24 +331,17 @@ TEST(Remus100Linearization, OpenLoopIsDirectionallyUnstableAtStraightRunning) {
   const Eigen::Index v = StateIndex::v, r = StateIndex::r, w = StateIndex::w, q = StateIndex::q;
   sway_yaw << jacobian(v, v), jacobian(v, r), jacobian(r, v), jacobian(r, r);
   heave_pitch << jacobian(w, w), jacobian(w, q), jacobian(q, w), jacobian(q, q);
-  const Eigen::Vector2cd sway_yaw_eigen = sway_yaw.eigenvalues();
-  const Eigen::Vector2cd heave_pitch_eigen = heave_pitch.eigenvalues();
   EXPECT_LT(sway_yaw.determinant(), 0.0);  // real eigenvalues of opposite signs
   EXPECT_LT(heave_pitch.determinant(), 0.0);
-  EXPECT_GT(sway_yaw_eigen.real().maxCoeff(), 0.5);
-  EXPECT_GT(heave_pitch_eigen.real().maxCoeff(), 0.5);
-  EXPECT_NEAR(sway_yaw_eigen.imag().cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  EXPECT_GT(real_eigenvalues(sway_yaw).second, 0.5);
+  EXPECT_GT(real_eigenvalues(heave_pitch).second, 0.5);
   // The full 12-state linearization keeps an unstable real eigenvalue (sway–yaw), and the
   // pitch restoring moment zg·W (5.9 N m/rad) only turns the heave–pitch one into an unstable
-  // oscillatory pair.
-  const Eigen::EigenSolver<Matrix12d> full(jacobian);
-  double max_real_eigenvalue = -1.0;
-  for (const auto& lambda : full.eigenvalues()) {
-    if (std::abs(lambda.imag()) < 1e-9)
-      max_real_eigenvalue = std::max(max_real_eigenvalue, lambda.real());
-  }
-  EXPECT_GT(max_real_eigenvalue, 0.5);
-  EXPECT_GT(full.eigenvalues().real().maxCoeff(), 0.5);
+  // oscillatory pair. The characteristic polynomial p(λ) = det(λI − J) is monic of degree 12, so
+  // p(λ) > 0 for λ large; p(0.5) < 0 puts a real root beyond 0.5 (an odd number of them: here
+  // the sway–yaw one, a complex pair adding the factor |λ − μ|² > 0).
+  const Matrix12d shifted = 0.5 * Matrix12d::Identity() - jacobian;
+  EXPECT_LT(Eigen::PartialPivLU<Matrix12d>(shifted).determinant(), 0.0);
 }
 
 TEST(Remus100FinFactor, DoublesFinForcesAndMomentsExactly) {

@@ -7,8 +7,9 @@
 
 #include <cmath>
 
-#include "afsmc/make_run.hpp"
+#include "afsmc/remus/assemble.hpp"
 #include "remus_scenarios.hpp"
+#include "test_runs.hpp"
 
 namespace {
 
@@ -201,7 +202,7 @@ bool same_trajectory(const afsmc::Trajectory& a, const afsmc::Trajectory& b) {
 }
 
 TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
-  auto a = afsmc::make_run(short_disturbed()), b = afsmc::make_run(short_disturbed());
+  auto a = afsmc::test::make_run(short_disturbed()), b = afsmc::test::make_run(short_disturbed());
   (void)a->record();
   a->run();
   (void)b->record();
@@ -209,7 +210,7 @@ TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
   EXPECT_TRUE(same_trajectory(a->trajectory(), b->trajectory()));
   Scenario other = short_disturbed();
   other.simulation.seed = 2;
-  auto c = afsmc::make_run(other);
+  auto c = afsmc::test::make_run(other);
   (void)c->record();
   c->run();
   EXPECT_FALSE(same_trajectory(a->trajectory(), c->trajectory()));  // the current differs
@@ -218,7 +219,7 @@ TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
 TEST(RemusLoop, LogsEveryLogPeriodFromZeroToTheEnd) {
   Scenario s = short_disturbed();
   s.simulation.log_period_s = 0.5;
-  auto sim = afsmc::make_run(s);
+  auto sim = afsmc::test::make_run(s);
   (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::finished);
@@ -241,7 +242,7 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   s.simulation.log_period_s = 0.05;
   s.remus().depth.laws.controller = "fixed";
   s.remus().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 3.0;
-  auto sim = afsmc::make_run(s);
+  auto sim = afsmc::test::make_run(s);
   (void)sim->record();
   sim->run();
   const auto ds = sim->trajectory().column("delta_s");
@@ -280,7 +281,7 @@ TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   r.heading.laws.controller = "fixed";
   r.depth.laws.get<afsmc::FixedLaw>().deflection_deg = 13.0;
   r.vehicle.coefficients = {{"Mqq", 0.0}, {"Muq", 20.0}};  // pitch damping made an amplifier
-  auto sim = afsmc::make_run(s);
+  auto sim = afsmc::test::make_run(s);
   (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::diverged);
@@ -292,7 +293,7 @@ TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
 
 std::string rejected_key(const Scenario& s) {
   try {
-    (void)afsmc::make_run(s);
+    (void)afsmc::test::make_run(s);
   } catch (const afsmc::ParameterError& e) {
     return e.parameter();
   }
@@ -329,7 +330,7 @@ TEST(RemusLoop, AnUnknownNameIsAnErrorInTheCppApiToo) {
   Scenario s;
   s.remus().depth.laws.controller = "afsmx";
   try {
-    (void)afsmc::make_run(s);
+    (void)afsmc::test::make_run(s);
     FAIL() << "a misspelt controller flew";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "depth.controller");
@@ -350,7 +351,7 @@ TEST(RemusLoop, DepthIntegralRemovesTheSteadyError) {
   }
   Scenario integral = paper;
   integral.remus().depth.integral_gain = 0.02;
-  auto a = afsmc::make_run(paper), b = afsmc::make_run(integral);
+  auto a = afsmc::test::make_run(paper), b = afsmc::test::make_run(integral);
   (void)a->record();
   a->run();
   (void)b->record();

@@ -6,8 +6,9 @@
 
 #include <cmath>
 
-#include "afsmc/make_run.hpp"
+#include "afsmc/remus/assemble.hpp"
 #include "remus_scenarios.hpp"
+#include "test_runs.hpp"
 
 namespace {
 
@@ -97,9 +98,9 @@ using RunPtr = std::unique_ptr<afsmc::sim::Run>;
 
 TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
   for (const auto& [depth, heading] : {std::pair{"pid", "integral_smc"}, {"afsmc", "pid"}}) {
-    const RunPtr clean = afsmc::make_run(disturbed_with(depth, heading)),
-                 a = afsmc::make_run(noisy(disturbed_with(depth, heading))),
-                 b = afsmc::make_run(noisy(disturbed_with(depth, heading)));
+    const RunPtr clean = afsmc::test::make_run(disturbed_with(depth, heading)),
+                 a = afsmc::test::make_run(noisy(disturbed_with(depth, heading))),
+                 b = afsmc::test::make_run(noisy(disturbed_with(depth, heading)));
     (void)clean->record();
     clean->run();
     (void)a->record();
@@ -116,7 +117,7 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
       EXPECT_EQ(column(*a, name), column(*clean, name)) << name;
     Scenario other = noisy(disturbed_with(depth, heading));
     other.simulation.seed = 2;
-    const RunPtr c = afsmc::make_run(other);
+    const RunPtr c = afsmc::test::make_run(other);
     (void)c->record();
     c->run();
     EXPECT_NE(column(*a, "delta_s_cmd"), column(*c, "delta_s_cmd"));
