@@ -302,9 +302,9 @@ def test_the_core_s_afsmc_channel_replays_the_run_s_depth_law():
     commands, kappas, singletons = [], [], []
     for sk in tr["s_pitch"][:-1]:  # one logged row per control period
         kappas.append(law.kappa_hat)
-        commands.append(law.step(float(sk), ts)["u"])
         singletons.append(law.b_hat)
-    # Row k logs the command of step k, the κ̂ it used, and B̂ after the step (docs/outputs.md).
+        commands.append(law.step(float(sk), ts)["u"])
+    # Row k logs the command of step k and the κ̂ and B̂ it used (docs/outputs.md).
     assert commands == tr["delta_s_cmd"][:-1].tolist()
     assert kappas == tr["kappa_pitch"][:-1].tolist()
     for r in range(len(partition)):

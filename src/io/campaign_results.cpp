@@ -223,13 +223,7 @@ void CampaignResults::merge(CampaignResults&& other) {
     *this = std::move(other);
     return;
   }
-  const auto same = [](const CampaignMetric& a, const CampaignMetric& b) {
-    return a.name == b.name && a.unit == b.unit && a.base == b.base && a.channel == b.channel &&
-           a.column == b.column && a.signed_error == b.signed_error;
-  };
-  if (other.vary_count_ != vary_count_ ||
-      !std::equal(metrics_.begin(), metrics_.end(), other.metrics_.begin(), other.metrics_.end(),
-                  same))
+  if (other.vary_count_ != vary_count_ || other.metrics_ != metrics_)
     throw std::invalid_argument("campaign results: merging different campaigns");
   const RunRange merged{std::min(range_.begin, other.range_.begin),
                         std::max(range_.end, other.range_.end)};

@@ -103,7 +103,8 @@ inline void describe(schema::Visitor& v, AfsmcConfig& a) {
 }
 
 //! AFSMC on the channel's sliding variable (Eqs. (49), (54)–(56); control/afsmc_channel.hpp).
-//! Logs κ̂ as used at the sample (kappa_SUFFIX) and the adapted singletons B̂ (b_SUFFIX_0 …).
+//! Logs κ̂ (kappa_SUFFIX) and the singletons B̂ (b_SUFFIX_0 …) as the sample's command used them,
+//! before they adapted: a row's u = B̂ᵀw(s) − κ̂·sgn(s) (Eq. (49)) holds with its own values.
 class AfsmcLaw {
  public:
   using Config = AfsmcConfig;
@@ -134,10 +135,12 @@ class AfsmcLaw {
             [&] { params_.validate(); });
     state_ = initial_state(params_);
     kappa_used_ = state_.kappa_hat;
+    b_used_ = state_.b_hat;
   }
 
   LawOutput step(const LawInput& in, double Ts) noexcept {
     kappa_used_ = state_.kappa_hat;
+    b_used_ = state_.b_hat;
     const AfsmcOutput out = afsmc::step(params_, state_, in.s, Ts);
     return {out.u, out.u_unsaturated};
   }
@@ -149,8 +152,8 @@ class AfsmcLaw {
   }
   void log(double*& row) const noexcept {
     *row++ = kappa_used_;
-    for (Eigen::Index i = 0; i < state_.b_hat.size(); ++i)
-      *row++ = state_.b_hat[i];
+    for (Eigen::Index i = 0; i < b_used_.size(); ++i)
+      *row++ = b_used_[i];
   }
   void report(ReportSink& r) const {
     r.integer("rules", params_.rules());
@@ -191,6 +194,7 @@ class AfsmcLaw {
   AfsmcParameters params_;
   AfsmcState state_;
   double kappa_used_;  // κ̂ of the last sample, before it adapted
+  RuleVector b_used_;  // B̂ of the last sample, before it adapted
 };
 
 }  // namespace afsmc

@@ -30,6 +30,8 @@ struct CampaignMetric {
   int channel = -1;    //!< index of the run's channel; -1: a final state
   std::string column;  //!< final_state: the bounded plant column, e.g. "theta"; else empty
   bool signed_error = false;
+
+  friend bool operator==(const CampaignMetric&, const CampaignMetric&) = default;
 };
 
 //! The metrics of runs.csv of a campaign of `run`'s plant, in column order: per channel (e.g.
