@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
-# run.sh BUILD_DIR WORK_DIR [CXX_FLAGS]: installs afsmc from BUILD_DIR into WORK_DIR/prefix, then
+# run.sh BUILD_DIR WORK_DIR: installs afsmc from BUILD_DIR into WORK_DIR/prefix, then
 # configures, builds and runs tests/install_consumer against that prefix: the core alone, and a
-# user's law (examples/02_custom_law.cpp) through the installed io and cli libraries. CXX_FLAGS:
-# what the libraries were built with that a consumer must repeat (a sanitizer).
+# user's law (examples/02_custom_law.cpp) through the installed io and cli libraries.
 set -euo pipefail
-build="$1"; work="$2"; flags="${3:-}"; here="$(cd "$(dirname "$0")" && pwd)"
+build="$1"; work="$2"; here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"
 cmake --install "$build" --prefix "$work/prefix" > /dev/null
 cmake -S "$here" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_CXX_FLAGS="$flags" > "$work/configure.log" ||
+  -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log" ||
   { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/consumer" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 "$work/consumer/consumer"
