@@ -24,6 +24,7 @@
 #include "afsmc_io/sweep_outputs.hpp"
 #include "print_error.hpp"
 #include "process_group.hpp"
+#include "stop_signals.hpp"
 
 namespace afsmc::app {
 
@@ -34,39 +35,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kInterrupted = 130;
 
-// Set by the SIGINT/SIGTERM handler: lock-free, hence async-signal-safe.
-std::atomic<bool> g_interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int) {
-  g_interrupted.store(true, std::memory_order_relaxed);
-}
-
-//! Installs on_stop_signal for SIGINT and SIGTERM for its lifetime (mpirun turns a Ctrl-C into
-//! SIGTERM for its ranks). SA_RESETHAND: a second signal kills as usual.
-class StopSignalGuard {
- public:
-  StopSignalGuard() {
-    g_interrupted.store(false);
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    for (std::size_t i = 0; i < kSignals.size(); ++i)
-      installed_[i] = ::sigaction(kSignals[i], &action, &previous_[i]) == 0;
-  }
-  ~StopSignalGuard() {
-    for (std::size_t i = 0; i < kSignals.size(); ++i)
-      if (installed_[i]) ::sigaction(kSignals[i], &previous_[i], nullptr);
-  }
-  StopSignalGuard(const StopSignalGuard&) = delete;
-  StopSignalGuard& operator=(const StopSignalGuard&) = delete;
-
- private:
-  static constexpr std::array<int, 2> kSignals{SIGINT, SIGTERM};
-  std::array<struct sigaction, 2> previous_{};
-  std::array<bool, 2> installed_{};
-};
+std::atomic<bool>& g_interrupted = stop_requested();
 
 //! The progress bar: a thread that wakes every 100 ms and, once the campaign has taken 1 s,
 //! redraws "label: [####......] k/N runs, elapsed, ETA" on stderr (≤ 10 updates per second).
@@ -183,22 +152,23 @@ int run_campaign_command(const CampaignCommand& command) {
   // now); every rank writes into its staging folder, which is published at the end.
   std::unique_ptr<io::OutputFolder> folder;
   std::string folder_error;
-  bool folder_busy = false;
+  bool folder_refused = false;
   if (root) {
     try {
-      folder = std::make_unique<io::OutputFolder>(out);
-    } catch (const io::OutputFolderBusy& e) {
+      folder = std::make_unique<io::OutputFolder>(
+          out, io::OutputFolder::Options{"campaign", command.force});
+    } catch (const io::OutputFolderRefused& e) {
       folder_error = e.what();
-      folder_busy = true;
+      folder_refused = true;
     } catch (const std::exception& e) {
       folder_error = e.what();
     }
   }
   const bool folder_failed = group.any(!folder_error.empty());
-  const bool busy = group.any(folder_busy);
+  const bool refused = group.any(folder_refused);
   if (folder_failed) {
     report_error(folder_error.c_str());
-    return busy ? kBadInput : kFailure;
+    return refused ? kBadInput : kFailure;
   }
   const fs::path staging = io::OutputFolder::staging_for(out);
   if (command.keep_runs) {
@@ -269,6 +239,8 @@ int run_campaign_command(const CampaignCommand& command) {
         static_cast<long long>(s.diverged), static_cast<long long>(s.bad_input),
         execution.wall_time_s, threads, threads == 1 ? "" : "s", group.size(),
         group.size() == 1 ? "" : "es", out.string().c_str());
+  } catch (const io::OutputFolderRefused& e) {  // someone's files appeared meanwhile
+    return print_error(e, kBadInput);
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
   }
@@ -302,8 +274,9 @@ int run_sweep_command(const SweepCommand& command) {
   StopSignalGuard stop_signals;  // before the staging folder exists, as in the campaign
   std::unique_ptr<io::OutputFolder> folder;
   try {
-    folder = std::make_unique<io::OutputFolder>(out);
-  } catch (const io::OutputFolderBusy& e) {
+    folder =
+        std::make_unique<io::OutputFolder>(out, io::OutputFolder::Options{"sweep", command.force});
+  } catch (const io::OutputFolderRefused& e) {
     return print_error(e, kBadInput);
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
@@ -314,7 +287,8 @@ int run_sweep_command(const SweepCommand& command) {
   std::vector<io::CampaignResults> results(campaigns.size());
   try {
     const Clock::time_point start = Clock::now();
-    for (std::size_t k = 0; k < campaigns.size() && !g_interrupted.load(); ++k) {
+    std::size_t flown = 0;  // the controllers whose campaign started
+    for (std::size_t k = 0; k < campaigns.size() && !g_interrupted.load(); ++k, ++flown) {
       std::atomic<std::int64_t> completed{0};
       {
         const ProgressBar progress(command.controllers[k].first, campaigns[k]->runs(), completed);
@@ -329,15 +303,23 @@ int run_sweep_command(const SweepCommand& command) {
           results[k], execution, command.figures);
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
     }
+    // A controller is interrupted when the stop came while it flew (fewer runs than asked) or
+    // before its turn (none).
     std::vector<io::SweepEntry> entries;
-    for (std::size_t k = 0; k < campaigns.size(); ++k)
-      entries.push_back({command.controllers[k].first, campaigns[k].get(), &results[k]});
+    for (std::size_t k = 0; k < campaigns.size(); ++k) {
+      std::int64_t runs = 0;
+      if (k < flown) results[k].for_each([&](const io::RunRecord&) { ++runs; });
+      entries.push_back({command.controllers[k].first, campaigns[k].get(), &results[k],
+                         runs < campaigns[k]->runs()});
+    }
     io::write_file_atomically(staging / "grid.csv", io::sweep_grid_csv(entries));
     const std::string md = io::sweep_envelope_markdown(command.scenario_name, entries);
     io::write_file_atomically(staging / "envelope.md", md);
     if (command.figures) {
+      const std::string title =
+          command.scenario_name + (g_interrupted.load() ? " (interrupted)" : "");
       const io::FigureReport f = io::render_figure_scripts(
-          staging / "figures", io::sweep_figure_scripts(command.scenario_name, entries, metric));
+          staging / "figures", io::sweep_figure_scripts(title, entries, metric));
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
     }
     folder->publish();
@@ -349,6 +331,8 @@ int run_sweep_command(const SweepCommand& command) {
         std::chrono::duration<double>(Clock::now() - start).count(), threads,
         threads == 1 ? "" : "s", g_interrupted.load() ? " (interrupted)" : "",
         out.string().c_str());
+  } catch (const io::OutputFolderRefused& e) {  // someone's files appeared meanwhile
+    return print_error(e, kBadInput);
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
   }

@@ -16,6 +16,7 @@ struct CampaignCommand {
   std::filesystem::path out;    //!< --out; empty: out/campaign-<scenario name>
   bool keep_runs = false;       //!< --keep-runs: each run's outputs in OUT/runs/NNNN/
   bool figures = true;          //!< false with --no-figures
+  bool force = false;           //!< --force: replace an --out that is not an afsmc folder
 };
 
 //! Runs the campaign on this process (and, under mpirun, on every rank: rank r flies
@@ -38,6 +39,7 @@ struct SweepCommand {
   //! The heat maps' second quantity (io::sweep_metrics()); empty: the first channel's IAE.
   std::string metric;
   bool figures = true;
+  bool force = false;  //!< --force, as for campaign
 };
 
 //! Flies every controller's grid campaign on this process (threads as for campaign, no MPI) and

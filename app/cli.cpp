@@ -7,14 +7,17 @@
 //   afsmc paper [--out DIR] [--no-figures]
 //   afsmc campaign SCENARIO.toml --runs N [--threads T] [--vary K=DIST]... [--set K=V]...
 //                  [--seed S] [--out DIR] [--keep-runs] [--no-figures]   (also under mpirun)
-// Exit status: 0 ok, 2 bad input, 3 a run diverged, 1 anything else (e.g. a file not writable);
-// campaign: 0 done (failed runs are counted, not fatal), 2 bad input, 130 interrupted.
+//   afsmc sweep SCENARIO.toml --grid K=a:b:n [--grid …] [--controllers …] [--out DIR]
+// Every command that writes a folder takes --force (docs/outputs.md, "Output folders").
+// Exit status: kExitStatusHelp below, the one list (also in docs/outputs.md).
 #include "afsmc_cli/cli.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -39,6 +42,8 @@
 #include "afsmc_io/text_format.hpp"
 #include "campaign_command.hpp"
 #include "print_error.hpp"
+#include "process_group.hpp"
+#include "stop_signals.hpp"
 
 namespace afsmc::cli {
 
@@ -48,7 +53,20 @@ namespace fs = std::filesystem;
 using afsmc::app::print_error;
 using afsmc::sim::RunStatus;
 
-constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3;
+constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3, kInterrupted = 130;
+
+// The exit statuses, as `afsmc --help` prints them (docs/outputs.md has the same list).
+constexpr const char* kExitStatusHelp =
+    "Exit status:\n"
+    "  0    done (campaign, sweep: the runs were flown; their failures are data)\n"
+    "  1    an error that is not the input's (e.g. a folder not writable, a full disk)\n"
+    "  2    bad input, nothing written: the message names the file, line, column and key; also\n"
+    "       an --out that afsmc may not replace (not its own folder: --force) or that another\n"
+    "       afsmc process is writing\n"
+    "  3    a run diverged (run, compare, paper); its outputs up to the last finite row are kept\n"
+    "  130  interrupted by SIGINT or SIGTERM: run, compare and paper publish nothing; campaign\n"
+    "       and sweep publish the runs completed, marked interrupted\n"
+    "Docs: docs/outputs.md (every file, column and key), docs/scenarios.md (every key).";
 
 // Progress on stderr, only for runs that take longer than a second.
 struct Progress {
@@ -102,6 +120,7 @@ struct RunSummary {
   std::uint64_t disturbance = 0;  // digest of the plant's disturbance columns
   std::int64_t rows = 0;          // rows logged
   std::vector<sim::ChannelSpec> channels;
+  std::string line;  // "FILE: finished at t = … s; acceptance …; outputs in DIR"
 };
 
 std::string display_name(const Scenario& s, const fs::path& file) {
@@ -124,12 +143,14 @@ void wait_for_figures(io::FigureRenderer& figures, const char* what,
   std::fprintf(stderr, " done: %s\n", io::figure_summary(reports, s).c_str());
 }
 
-// Flies the scenario and writes its outputs into `out` (a staging folder); `shown` is where they
-// will be once published (what the user is told). With `figures`, its figures are drawn there.
-RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs::path& out,
-                   const fs::path& shown, io::FigureRenderer* figures) {
+// Flies `run` (assembled from `read`) and writes its outputs into `out` (a staging folder);
+// `shown` is where they will be once published (what the user is told, in the summary's line,
+// printed once they are). With `figures`, its figures are drawn there. A stop request (SIGINT,
+// SIGTERM) ends the flight with app::Interrupted.
+RunSummary run_one(const io::ReadScenario& read, std::unique_ptr<sim::Run> run,
+                   const fs::path& file, const fs::path& out, const fs::path& shown,
+                   io::FigureRenderer* figures) {
   const Scenario& s = read.scenario;
-  const std::unique_ptr<sim::Run> run = io::assemble(read);
   const std::span<const std::string> disturbance = run->disturbance_columns();
   io::ColumnDigest digest({disturbance.begin(), disturbance.end()});
   run->attach(digest);
@@ -137,7 +158,10 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
   {
     Progress progress;
     progress.label = display_name(s, file);
-    run->run([&](double f) { progress(f); });
+    run->run([&](double f) {
+      if (app::stop_requested().load(std::memory_order_relaxed)) throw app::Interrupted();
+      progress(f);
+    });
   }
   writer.finish(*run, s);
   if (figures) {
@@ -154,6 +178,7 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
                out,
                digest.hash(),
                digest.rows(),
+               {},
                {}};
   for (std::size_t c = 0; c < run->channel_count(); ++c) {
     r.channels.push_back(run->channel(c));
@@ -166,13 +191,19 @@ RunSummary run_one(const io::ReadScenario& read, const fs::path& file, const fs:
   for (const io::ChannelAcceptance& c : r.acceptance.channels)
     verdict +=
         fmt::format("{}{} {}", verdict.empty() ? "" : ", ", c.name, c.passed ? "held" : "NOT held");
-  std::printf(
-      "%s: %s at t = %.2f s%s%s; acceptance %s (%s); outputs in %s\n", file.string().c_str(),
+  r.line = fmt::format(
+      "{}: {} at t = {:.2f} s{}{}; acceptance {} ({}); outputs in {}\n", file.string(),
       sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
-      r.status.reason.c_str(),
+      r.status.reason,
       r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "passed" : "FAILED",
-      verdict.c_str(), shown.string().c_str());
+      verdict, shown.string());
   return r;
+}
+
+// Prints the runs' lines (once their folder is published: "outputs in" names what exists).
+void print_lines(const std::vector<RunSummary>& runs) {
+  for (const RunSummary& r : runs)
+    std::fputs(r.line.c_str(), stdout);
 }
 
 std::string fmt_or_dash(double v, const char* spec) {
@@ -233,71 +264,158 @@ void print_trim(const io::ReadScenario& read) {
   std::printf("  delta_r = %8.3f deg (%.0f %% of the limit)\n", dr, 100.0 * std::abs(dr) / limit);
 }
 
-// "pid" flies every channel with pid; "smc/integral_smc" gives the first channel smc, the
-// second integral_smc.
-std::vector<std::string> channel_controllers(const std::string& spec, std::size_t channels) {
-  std::vector<std::string> out = io::split(spec, '/');
-  if (out.size() == 1) out.resize(channels, out.front());
-  if (out.size() != channels)
-    throw io::ScenarioError(
-        "--controllers " + spec, 0, 0, "--controllers",
-        fmt::format("names {} controllers for {} channels", out.size(), channels));
-  return out;
+// The overrides that fly `spec` ("pid": every channel with pid; "smc/integral_smc": the first
+// channel smc, the second integral_smc), checked by reading the scenario with them: a law that
+// is empty or unknown is blamed on --controllers, not on an override the user never typed.
+std::vector<std::string> controller_overrides(const fs::path& file,
+                                              const std::vector<std::string>& sets,
+                                              const std::string& spec,
+                                              const std::vector<std::string>& channels) {
+  std::vector<std::string> laws = io::split(spec, '/');
+  if (laws.size() == 1) laws.resize(channels.size(), laws.front());
+  const auto error = [&](const std::string& what) {
+    return io::ScenarioError("--controllers " + spec, 0, 0, "--controllers", what);
+  };
+  if (laws.size() != channels.size())
+    throw error(fmt::format("names {} controllers for {} channels ({})", laws.size(),
+                            channels.size(), fmt::join(channels, ", ")));
+  std::vector<std::string> overrides;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (laws[c].empty())
+      throw error(fmt::format("no controller for the {} channel (channel {} of {})", channels[c],
+                              c + 1, channels.size()));
+    overrides.push_back(channels[c] + ".controller=" + laws[c]);
+  }
+  std::vector<std::string> all = sets;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  try {
+    (void)io::read_scenario_file(file, all);
+  } catch (const io::ScenarioError& e) {
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      if (e.key() == channels[c] + ".controller")
+        throw error(fmt::format("'{}' for the {} channel: {}", laws[c], channels[c], e.message()));
+    throw;
+  }
+  return overrides;
 }
 
-std::vector<RunSummary> compare(const fs::path& file, const std::vector<std::string>& sets,
-                                const std::string& list, const fs::path& out, const fs::path& shown,
-                                io::FigureRenderer* figures) {
-  std::vector<std::string> specs;
-  for (std::string& spec : io::split(list, ','))
-    if (!spec.empty()) specs.push_back(std::move(spec));
-  if (specs.empty())
-    throw io::ScenarioError("--controllers", 0, 0, "--controllers",
+// The controller specs of --controllers "afsmc,smc,smc/pid": none empty, none twice (each names
+// a folder of the outputs).
+std::vector<std::string> controller_specs(const std::string& list) {
+  const std::vector<std::string> specs = io::split(list, ',');
+  if (std::all_of(specs.begin(), specs.end(), [](const std::string& s) { return s.empty(); }))
+    throw io::ScenarioError("--controllers " + list, 0, 0, "--controllers",
                             "name at least one controller, e.g. afsmc,smc,pid");
-  // Every controller's scenario is read (and assembled) before the first run.
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].empty())
+      throw io::ScenarioError(
+          "--controllers " + list, 0, 0, "--controllers",
+          fmt::format("controller {} of {} is empty; name one per comma, e.g. afsmc,smc,pid", i + 1,
+                      specs.size()));
+    for (std::size_t j = 0; j < i; ++j)
+      if (io::safe_folder_name(specs[j], "controller") ==
+          io::safe_folder_name(specs[i], "controller"))
+        throw io::ScenarioError(
+            "--controllers " + list, 0, 0, "--controllers",
+            specs[i] == specs[j]
+                ? fmt::format("'{}' is named twice; name each controller once", specs[i])
+                : fmt::format("'{}' and '{}' would write the same folder", specs[j], specs[i]));
+  }
+  return specs;
+}
+
+// A comparison read and assembled, before anything is written: every controller's scenario
+// and run.
+struct PreparedComparison {
+  std::string scenario_name;
+  io::FigureOptions figure_options;
+  std::vector<std::string> specs;
+  std::vector<io::ReadScenario> scenarios;
+  std::vector<std::unique_ptr<sim::Run>> runs;
+};
+
+PreparedComparison prepare_comparison(const fs::path& file, const std::vector<std::string>& sets,
+                                      const std::string& list) {
+  PreparedComparison p;
+  p.specs = controller_specs(list);
   const io::ReadScenario base = io::read_scenario_file(file, sets);
   std::vector<std::string> channels;
-  io::FigureOptions figure_options;
   {
     const auto run = io::assemble(base);
     for (std::size_t c = 0; c < run->channel_count(); ++c)
       channels.push_back(run->channel(c).name);
-    figure_options = io::figure_options(base.scenario, *run);
+    p.figure_options = io::figure_options(base.scenario, *run);
   }
-  std::vector<io::ReadScenario> scenarios;
-  for (const auto& spec : specs) {
+  for (const auto& spec : p.specs) {
     std::vector<std::string> s = sets;
-    const std::vector<std::string> laws = channel_controllers(spec, channels.size());
-    for (std::size_t c = 0; c < channels.size(); ++c)
-      s.push_back(channels[c] + ".controller=" + laws[c]);
-    scenarios.push_back(io::read_scenario_file(file, s));
-    (void)io::assemble(scenarios.back());
+    for (std::string& o : controller_overrides(file, sets, spec, channels))
+      s.push_back(std::move(o));
+    p.scenarios.push_back(io::read_scenario_file(file, s));
+    p.runs.push_back(io::assemble(p.scenarios.back()));
   }
-  const std::string scenario_name = display_name(base.scenario, file);
+  p.scenario_name = display_name(base.scenario, file);
+  return p;
+}
+
+// Flies a prepared comparison into `out` (a staging folder; `shown` once published): each
+// controller's run folder, comparison.{csv,json,md} and the overlays. Returns the runs and the
+// table (printed once published).
+std::pair<std::vector<RunSummary>, std::string> compare(PreparedComparison p, const fs::path& file,
+                                                        const fs::path& out, const fs::path& shown,
+                                                        io::FigureRenderer* figures) {
   std::vector<RunSummary> runs;
   std::vector<io::ComparisonEntry> entries;
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const std::string folder = io::safe_folder_name(specs[i], "controller");
-    runs.push_back(run_one(scenarios[i], file, out / folder, shown / folder, figures));
+  for (std::size_t i = 0; i < p.specs.size(); ++i) {
+    const std::string folder = io::safe_folder_name(p.specs[i], "controller");
+    runs.push_back(
+        run_one(p.scenarios[i], std::move(p.runs[i]), file, out / folder, shown / folder, figures));
     const RunSummary& r = runs.back();
     entries.push_back(
-        {specs[i], r.dir, sim::to_string(r.status.code), r.metrics, r.acceptance, r.channels});
+        {p.specs[i], r.dir, sim::to_string(r.status.code), r.metrics, r.acceptance, r.channels});
     if (runs.size() > 1 && runs.front().rows == r.rows && runs.front().disturbance != r.disturbance)
       throw std::runtime_error(
           "the disturbance differs between controllers: the comparison is void");
   }
   io::write_file_atomically(out / "comparison.csv", io::comparison_csv(entries));
-  io::write_file_atomically(out / "comparison.json", io::comparison_json(scenario_name, entries));
-  const std::string md = io::comparison_markdown(scenario_name, entries);
+  io::write_file_atomically(out / "comparison.json", io::comparison_json(p.scenario_name, entries));
+  std::string md = io::comparison_markdown(p.scenario_name, entries);
   io::write_file_atomically(out / "comparison.md", md);
   if (figures) {
     const fs::path dir = out / "figures";
-    figures->add(
-        {dir, io::overlay_scripts(dir, scenario_name, entries, figure_options), shown / "figures"});
+    figures->add({dir, io::overlay_scripts(dir, p.scenario_name, entries, p.figure_options),
+                  shown / "figures"});
   }
-  std::fputs(md.c_str(), stdout);
-  return runs;
+  return {std::move(runs), std::move(md)};
 }
+
+// Under mpirun with several ranks, a command that does not split its work would run it once per
+// rank, all on one folder: refused (rank 0 says why), exit 2.
+int refuse_under_launcher(const char* command) {
+  const int rank = app::rank_among_several();
+  if (rank < 0) return 0;
+  if (rank == 0)
+    std::fprintf(stderr,
+                 "error: afsmc %s runs in one process; under mpirun every rank would run all of "
+                 "it into the same folder. Run it without mpirun (only afsmc campaign splits its "
+                 "runs over ranks)\n",
+                 command);
+  return kBadInput;
+}
+
+// --seed S: a whole number in [0, 2^64 − 1], checked before CLI11 converts it (which would wrap
+// "-1" modulo 2^64 and saturate beyond).
+const CLI::Validator kSeedValidator(
+    [](const std::string& v) -> std::string {
+      std::uint64_t seed = 0;
+      const char* end = v.data() + v.size();
+      const auto [ptr, ec] = std::from_chars(v.data(), end, seed);
+      if (!v.empty() && v.find_first_not_of("0123456789") == std::string::npos &&
+          ec == std::errc() && ptr == end)
+        return {};
+      return fmt::format(
+          "must be a whole number from 0 to 18446744073709551615 (2^64 − 1), got '{}'", v);
+    },
+    "SEED", "seed");
 
 int exit_status(const std::vector<RunSummary>& runs) {
   for (const auto& r : runs)
@@ -312,6 +430,7 @@ int run_command_line(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"afsmc — adaptive fuzzy sliding mode control of under-actuated systems"};
   app.require_subcommand(1);
+  app.footer(kExitStatusHelp);
   app.set_version_flag("--version", std::string("afsmc ") + AFSMC_VERSION + "\n");
 
   fs::path scenario_file, out_dir;
@@ -324,6 +443,12 @@ int run_command_line(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory (default: out/<scenario name>)");
   run->add_option("--set", sets, "override a key: --set depth.k1=0.2 (repeatable)");
   run->add_flag("--no-figures", no_figures, "write the data only");
+  bool force = false;
+  const std::string force_doc =
+      "replace --out even when it is not an afsmc output folder (a folder afsmc replaces holds "
+      "only what its afsmc-manifest.json lists, or nothing); never the working folder or its "
+      "parents";
+  run->add_flag("--force", force, force_doc);
 
   auto* check = app.add_subcommand("check", "validate a scenario and print it resolved");
   check->add_option("scenario", scenario_file, "scenario file (TOML)")->required();
@@ -361,12 +486,14 @@ int run_command_line(int argc, char** argv) {
   cmp->add_option("--out", out_dir, "output directory (default: out/compare-<scenario name>)");
   cmp->add_option("--set", sets, "override a key for every run (repeatable)");
   cmp->add_flag("--no-figures", no_figures, "write the data only");
+  cmp->add_flag("--force", force, force_doc);
 
   auto* paper =
       app.add_subcommand("paper", "reproduce the paper's Section 5 (figures and summary)");
   paper->add_option("--out", out_dir, "output directory (default: out/paper)");
   paper->add_option("--scenarios", scenario_dir, "where the shipped scenarios are");
   paper->add_flag("--no-figures", no_figures, "write the data only");
+  paper->add_flag("--force", force, force_doc);
 
   app::CampaignCommand campaign_args;
   auto* campaign = app.add_subcommand(
@@ -383,15 +510,18 @@ int run_command_line(int argc, char** argv) {
                        "choice(v1,v2,...) (repeatable)");
   campaign->add_option("--set", campaign_args.options.sets,
                        "override a key for every run (repeatable)");
-  campaign->add_option("--seed", campaign_args.options.seed,
-                       "campaign seed S (default: the scenario's simulation.seed); run i flies "
-                       "with simulation.seed = SplitMix64 output i+1 of S, >> 1");
+  campaign
+      ->add_option("--seed", campaign_args.options.seed,
+                   "campaign seed S (default: the scenario's simulation.seed); run i flies "
+                   "with simulation.seed = SplitMix64 output i+1 of S, >> 1")
+      ->check(kSeedValidator);
   campaign->add_option("--out", campaign_args.out,
                        "output directory (default: out/campaign-<scenario name>)");
   campaign->add_flag("--keep-runs", campaign_args.keep_runs,
                      "also write each run's outputs (no figures) into OUT/runs/NNNN/");
   bool campaign_no_figures = false;
   campaign->add_flag("--no-figures", campaign_no_figures, "write the data only");
+  campaign->add_flag("--force", campaign_args.force, force_doc);
 
   app::SweepCommand sweep_args;
   io::CampaignOptions sweep_options;
@@ -417,7 +547,8 @@ int run_command_line(int argc, char** argv) {
   sweep->add_option("--threads", sweep_args.threads, "worker threads ≥ 1 (default: the cores)")
       ->check(CLI::Range(1, 4096));
   sweep->add_option("--set", sweep_options.sets, "override a key for every run (repeatable)");
-  sweep->add_option("--seed", sweep_options.seed, "campaign seed S, as for campaign");
+  sweep->add_option("--seed", sweep_options.seed, "campaign seed S, as for campaign")
+      ->check(kSeedValidator);
   sweep->add_option("--metric", sweep_args.metric,
                     "the heat maps' second quantity: a channel's IAE or actuator variation as "
                     "runs.csv names it (default: the first channel's IAE; the REMUS: "
@@ -426,6 +557,7 @@ int run_command_line(int argc, char** argv) {
   sweep->add_option("--out", sweep_args.out,
                     "output directory (default: out/sweep-<scenario name>)");
   sweep->add_flag("--no-figures", sweep_no_figures, "write the data only");
+  sweep->add_flag("--force", force, force_doc);
 
   // An unknown command gets a suggestion (CLI11 would only say it was not expected).
   if (argc > 1 && argv[1][0] != '-') {
@@ -456,8 +588,10 @@ int run_command_line(int argc, char** argv) {
     return app::run_campaign_command(campaign_args);
   }
   if (sweep->parsed()) {
+    if (const int refused = refuse_under_launcher("sweep")) return refused;
     try {
       sweep_args.figures = !sweep_no_figures;
+      sweep_args.force = force;
       const io::ReadScenario base =
           io::read_scenario_file(sweep_options.scenario_file, sweep_options.sets);
       sweep_args.scenario_name = display_name(base.scenario, sweep_options.scenario_file);
@@ -467,17 +601,11 @@ int run_command_line(int argc, char** argv) {
         for (std::size_t c = 0; c < r->channel_count(); ++c)
           channels.push_back(r->channel(c).name);
       }
-      std::vector<std::string> specs;
-      for (std::string& spec : io::split(sweep_controllers, ','))
-        if (!spec.empty()) specs.push_back(std::move(spec));
-      if (specs.empty())
-        throw io::ScenarioError("--controllers", 0, 0, "--controllers",
-                                "name at least one controller, e.g. afsmc,smc");
-      for (const std::string& spec : specs) {
+      for (const std::string& spec : controller_specs(sweep_controllers)) {
         io::CampaignOptions o = sweep_options;
-        const std::vector<std::string> laws = channel_controllers(spec, channels.size());
-        for (std::size_t c = 0; c < channels.size(); ++c)
-          o.sets.push_back(channels[c] + ".controller=" + laws[c]);
+        for (std::string& override_ :
+             controller_overrides(sweep_options.scenario_file, sweep_options.sets, spec, channels))
+          o.sets.push_back(std::move(override_));
         sweep_args.controllers.emplace_back(spec, std::move(o));
       }
     } catch (const io::ScenarioError& e) {
@@ -509,57 +637,82 @@ int run_command_line(int argc, char** argv) {
       print_trim(s);
       return kOk;
     }
+    // The commands that write a folder: everything is read and assembled first (a bad input
+    // writes nothing), then the folder is taken, with SIGINT/SIGTERM caught from before its
+    // staging folder exists; what they print names the folder once it is published.
     if (run->parsed()) {
+      if (const int refused = refuse_under_launcher("run")) return refused;
       const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
+      std::unique_ptr<sim::Run> assembled = io::assemble(s);
       if (out_dir.empty()) out_dir = default_out("", s.scenario, scenario_file);
-      io::OutputFolder folder(out_dir);
+      const app::StopSignalGuard stop_signals;
+      io::OutputFolder folder(out_dir, {"run", force});
       const auto start = std::chrono::steady_clock::now();
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
-      const RunSummary r =
-          run_one(s, scenario_file, folder.path(), out_dir, figures ? &*figures : nullptr);
+      const RunSummary r = run_one(s, std::move(assembled), scenario_file, folder.path(), out_dir,
+                                   figures ? &*figures : nullptr);
       if (figures) wait_for_figures(*figures, "1 run", start);
       folder.publish();
+      print_lines({r});
       return exit_status({r});
     }
     if (cmp->parsed()) {
+      if (const int refused = refuse_under_launcher("compare")) return refused;
+      PreparedComparison prepared = prepare_comparison(scenario_file, sets, controllers);
       if (out_dir.empty())
         out_dir = fs::path("out") /
                   ("compare-" + io::safe_folder_name(scenario_file.stem().string(), "scenario"));
-      io::OutputFolder folder(out_dir);
+      const app::StopSignalGuard stop_signals;
+      io::OutputFolder folder(out_dir, {"compare", force});
       const auto start = std::chrono::steady_clock::now();
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
-      const auto runs = compare(scenario_file, sets, controllers, folder.path(), out_dir,
-                                figures ? &*figures : nullptr);
+      const auto [runs, table] = compare(std::move(prepared), scenario_file, folder.path(), out_dir,
+                                         figures ? &*figures : nullptr);
       if (figures) wait_for_figures(*figures, "the runs and the overlays", start);
       folder.publish();
+      print_lines(runs);
+      std::fputs(table.c_str(), stdout);
       return exit_status(runs);
     }
     if (paper->parsed()) {
+      if (const int refused = refuse_under_launcher("paper")) return refused;
+      std::vector<std::pair<fs::path, io::ReadScenario>> cases;
+      std::vector<std::unique_ptr<sim::Run>> assembled;
+      for (const char* name :
+           {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
+        const fs::path file = scenario_dir / (std::string(name) + ".toml");
+        cases.emplace_back(file, io::read_scenario_file(file));
+        assembled.push_back(io::assemble(cases.back().second));
+      }
       if (out_dir.empty()) out_dir = fs::path("out") / "paper";
-      io::OutputFolder folder(out_dir);
+      const app::StopSignalGuard stop_signals;
+      io::OutputFolder folder(out_dir, {"paper", force});
       const auto start = std::chrono::steady_clock::now();
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
       std::vector<RunSummary> runs;
-      for (const char* name :
-           {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
-        const fs::path file = scenario_dir / (std::string(name) + ".toml");
-        runs.push_back(run_one(io::read_scenario_file(file), file, folder.path() / name,
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        const auto& [file, read] = cases[i];
+        const std::string name = file.stem().string();
+        runs.push_back(run_one(read, std::move(assembled[i]), file, folder.path() / name,
                                out_dir / name, figures ? &*figures : nullptr));
       }
       if (figures) wait_for_figures(*figures, "4 runs", start);
       const std::string md = summary_markdown(runs);
       io::write_file_atomically(folder.path() / "summary.md", md);
       folder.publish();
+      print_lines(runs);
       std::fputs(md.c_str(), stdout);
       return exit_status(runs);
     }
   } catch (const io::ScenarioError& e) {
     return print_error(e, kBadInput);
-  } catch (const io::OutputFolderBusy& e) {
+  } catch (const io::OutputFolderRefused& e) {
     return print_error(e, kBadInput);
+  } catch (const app::Interrupted& e) {
+    return print_error(e, kInterrupted);
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
   }

@@ -75,6 +75,15 @@ ProcessGroup::ProcessGroup() {
     local_size_ = std::max(1, std::atoi(local));
 }
 
+int rank_among_several() noexcept {
+  if (!started_by_mpi_launcher()) return -1;
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* size = std::getenv(v); size != nullptr && std::atoi(size) == 1) return -1;
+  for (const char* v : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+    if (const char* rank = std::getenv(v)) return std::max(0, std::atoi(rank));
+  return 0;
+}
+
 ProcessGroup::~ProcessGroup() {
   if (mpi_ != nullptr) mpi_->finalize();
 }

@@ -41,4 +41,9 @@ class ProcessGroup {
   const MpiBackend* mpi_ = nullptr;  // set once MPI is initialized
 };
 
+//! When this process is one of several ranks started by an MPI launcher (the launcher's world
+//! size in the environment is not 1), its rank (0 when the launcher does not say); else -1.
+//! The commands that do not split their work over ranks refuse to run there.
+[[nodiscard]] int rank_among_several() noexcept;
+
 }  // namespace afsmc::app

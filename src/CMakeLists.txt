@@ -17,5 +17,7 @@ target_include_directories(afsmc_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 # its headers only, not the shared library.
 target_include_directories(
   afsmc_io SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+# The manifest of every output folder names the version (output_folder.cpp).
+target_compile_definitions(afsmc_io PRIVATE AFSMC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(afsmc_io PUBLIC afsmc::sim
                                PRIVATE fmt::fmt TBB::tbb $<BUILD_INTERFACE:afsmc_build_flags>)

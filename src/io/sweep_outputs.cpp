@@ -36,6 +36,18 @@ double rate(const SweepCell& c) {
   return c.runs > 0 ? static_cast<double>(c.passed) / static_cast<double>(c.runs) : kNaN;
 }
 
+// A cell's pass rate in a table: "—" where no run was flown (an interrupted sweep).
+std::string rate_cell(const SweepCell& c) {
+  return c.runs > 0 ? fmt::format("{:.0f} %", 100.0 * rate(c)) : std::string("—");
+}
+
+// The runs an entry flew.
+std::int64_t flown_runs(const SweepEntry& e) {
+  std::int64_t n = 0;
+  e.results->for_each([&](const RunRecord&) { ++n; });
+  return n;
+}
+
 // The pass rate a figure draws: NaN where no run was flown (every draw rejected), so that such
 // a point shows as "rejected", not as a failure.
 double flown_rate(const SweepCell& c) {
@@ -188,6 +200,7 @@ std::string sweep_grid_csv(const std::vector<SweepEntry>& entries) {
   for (const SweepEntry& e : entries) {
     check(e);
     for (const SweepCell& c : sweep_cells(*e.campaign, *e.results)) {
+      if (e.interrupted && c.runs == 0) continue;  // not flown
       out += csv_field(e.controller);
       for (const double p : c.point) {
         out += ',';
@@ -221,22 +234,44 @@ std::string sweep_envelope_markdown(const std::string& scenario,
       md_cell(scenario), first.options().realizations,
       first.options().realizations == 1 ? "" : "s");
   std::vector<std::vector<SweepCell>> all;
+  std::vector<std::int64_t> flown;
+  std::string never, partly;
   for (const SweepEntry& e : entries) {
     check(e);
     all.push_back(sweep_cells(*e.campaign, *e.results));
+    flown.push_back(flown_runs(e));
+    if (!e.interrupted) continue;
+    std::string& list = flown.back() == 0 ? never : partly;
+    list += fmt::format("{}{}", list.empty() ? "" : ", ", md_cell(e.controller));
+    if (flown.back() > 0) list += fmt::format(" ({} of {} runs)", flown.back(), e.campaign->runs());
   }
+  if (!never.empty() || !partly.empty())
+    md += fmt::format(
+        "\n**Interrupted** (SIGINT or SIGTERM): the counts below cover only the runs that were "
+        "flown; a point without a run shows \"—\".{}{}\n",
+        partly.empty() ? "" : fmt::format(" Stopped part-way: {}.", partly),
+        never.empty() ? "" : fmt::format(" Never flown: {}.", never));
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const std::vector<SweepCell>& cells = all[k];
-    std::int64_t passing = 0;
-    for (const SweepCell& c : cells)
+    if (entries[k].interrupted && flown[k] == 0) {
+      md += fmt::format(
+          "\n## {}\n\nNever flown: the sweep was interrupted before this controller's turn.\n",
+          md_cell(entries[k].controller));
+      continue;
+    }
+    std::int64_t passing = 0, cells_flown = 0;
+    for (const SweepCell& c : cells) {
       passing += c.runs > 0 && c.passed == c.runs ? 1 : 0;
-    md += fmt::format("\n## {}\n\nPassing points: {} of {}.\n\n", md_cell(entries[k].controller),
-                      passing, cells.size());
+      cells_flown += c.runs > 0 ? 1 : 0;
+    }
+    md += fmt::format("\n## {}\n\nPassing points: {} of {}{}.\n\n", md_cell(entries[k].controller),
+                      passing, cells.size(),
+                      entries[k].interrupted ? fmt::format(" ({} flown)", cells_flown) : "");
     if (a.size() == 1) {
       md += fmt::format("| `{}` | pass rate |\n|---|---|\n", md_cell(key1));
       std::vector<bool> pass;
       for (const SweepCell& c : cells) {
-        md += fmt::format("| {} | {:.0f} % |\n", md_number(c.point[0]), 100.0 * rate(c));
+        md += fmt::format("| {} | {} |\n", md_number(c.point[0]), rate_cell(c));
         pass.push_back(c.runs > 0 && c.passed == c.runs);
       }
       md += fmt::format("\nPassing envelope: `{}` in {}.\n", md_cell(key1),
@@ -262,7 +297,7 @@ std::string sweep_envelope_markdown(const std::string& scenario,
       std::vector<bool> pass;
       for (std::size_t j = 0; j < n2; ++j) {
         const SweepCell& c = cells[(i * n2 + j) * block];
-        md += fmt::format(" {:.0f} |", 100.0 * rate(c));
+        md += fmt::format(" {} |", c.runs > 0 ? fmt::format("{:.0f}", 100.0 * rate(c)) : "—");
         pass.push_back(c.runs > 0 && c.passed == c.runs);
       }
       md += "\n";
@@ -270,9 +305,10 @@ std::string sweep_envelope_markdown(const std::string& scenario,
     }
     md += envelope;
   }
-  if (entries.size() == 2) {
+  if (entries.size() == 2 && flown[0] > 0 && flown[1] > 0) {
     std::int64_t both = 0, first_only = 0, second_only = 0, neither = 0;
     for (std::size_t c = 0; c < all[0].size(); ++c) {
+      if (all[0][c].runs == 0 || all[1][c].runs == 0) continue;  // not flown by both
       const bool p0 = all[0][c].runs > 0 && all[0][c].passed == all[0][c].runs;
       const bool p1 = all[1][c].runs > 0 && all[1][c].passed == all[1][c].runs;
       both += p0 && p1;
@@ -281,10 +317,12 @@ std::string sweep_envelope_markdown(const std::string& scenario,
       neither += !p0 && !p1;
     }
     md += fmt::format(
-        "\n## Side by side\n\n| passing points | count |\n|---|---|\n| both | {} |\n| {} only | {} "
+        "\n## Side by side{}\n\n| passing points | count |\n|---|---|\n| both | {} |\n| {} only | "
+        "{} "
         "|\n| {} only | {} |\n| neither | {} |\n",
-        both, md_cell(entries[0].controller), first_only, md_cell(entries[1].controller),
-        second_only, neither);
+        entries[0].interrupted || entries[1].interrupted ? " (the points both flew)" : "", both,
+        md_cell(entries[0].controller), first_only, md_cell(entries[1].controller), second_only,
+        neither);
   }
   md +=
       "\nFiles: `grid.csv` (every point of every controller), `figures/`, and per controller "

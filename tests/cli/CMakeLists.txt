@@ -52,7 +52,7 @@ add_test(NAME cli.compare_no_controllers
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --controllers , --no-figures
                  --out ${CMAKE_CURRENT_BINARY_DIR}/compare_none)
 add_test(NAME cli.compare_unknown_controller
-         COMMAND ${expect} 2 "depth.controller: \"afsmx\" is not one of.*did you mean \"afsmc\"" $<TARGET_FILE:afsmc> compare
+         COMMAND ${expect} 2 "--controllers afsmx: --controllers: 'afsmx' for the depth channel: \"afsmx\" is not one of.*did you mean \"afsmc\"" $<TARGET_FILE:afsmc> compare
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --controllers afsmx --no-figures
                  --out ${CMAKE_CURRENT_BINARY_DIR}/compare_unknown)
 # Monte Carlo campaigns (small and short: seconds each).
@@ -96,6 +96,12 @@ add_test(NAME cli.output_folder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/output_folder)
 set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)
+# Nothing lost: foreign folders, the working folder, links and long names refused; own folders
+# replaced whole; bad input writes nothing; interrupts leave nothing (issue "Nothing lost").
+add_test(NAME cli.nothing_lost
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost.sh $<TARGET_FILE:afsmc>
+                 ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/nothing_lost)
+set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
 # docs/outputs.md lists every column and key the commands write.
 add_test(NAME cli.outputs_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_documented.sh $<TARGET_FILE:afsmc>

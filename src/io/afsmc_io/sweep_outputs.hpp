@@ -15,6 +15,9 @@ struct SweepEntry {
   std::string controller;  //!< as given to --controllers, e.g. "afsmc" or "smc/pid"
   const Campaign* campaign = nullptr;
   const CampaignResults* results = nullptr;
+  //! The sweep was interrupted before this controller's campaign ended (or began): its cells
+  //! without a run are not flown, and every output says so.
+  bool interrupted = false;
 };
 
 //! One cell of a sweep's grid for one controller: the grid point, its runs (its realizations) by
@@ -36,12 +39,14 @@ struct SweepCell {
                                                  const CampaignResults& results);
 
 //! grid.csv: one row per controller and cell: controller, the grid keys (dots as in the keys),
-//! runs, passed, pass_rate, finished, diverged, bad_input, the sweep_metrics() means.
+//! runs, passed, pass_rate, finished, diverged, bad_input, the sweep_metrics() means. An
+//! interrupted controller's cells that flew no run have no row.
 [[nodiscard]] std::string sweep_grid_csv(const std::vector<SweepEntry>& entries);
 
 //! envelope.md: per controller the pass rate over the grid (a table: the first axis down, the
 //! second across), and its passing envelope — per value of the first axis, the range of the
-//! second over which every realization passed (one axis: the passing values as ranges).
+//! second over which every realization passed (one axis: the passing values as ranges). An
+//! interrupted sweep says so first, and which controllers never flew; points not flown are "—".
 [[nodiscard]] std::string sweep_envelope_markdown(const std::string& scenario,
                                                   const std::vector<SweepEntry>& entries);
 
