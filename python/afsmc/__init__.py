@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json
 import math
+import operator
 import os
 import tempfile
 import tomllib
@@ -53,8 +54,21 @@ __all__ = [
 Overrides = Union[Mapping[str, Any], list, tuple, None]
 
 
+def _numpy_scalar(value: Any) -> Any:
+    """A numpy scalar or 0-d array (``np.float32(0.2)``, ``np.int64(3)``, ``np.bool_(True)``,
+    ``np.array(0.5)``) as the Python bool, int or float it holds; anything else unchanged.
+    Duck-typed (``dtype``, ``shape == ()``, ``item()``): numpy is not imported."""
+    if (not isinstance(value, (bool, int, float, str)) and hasattr(value, "dtype")
+            and getattr(value, "shape", None) == () and callable(getattr(value, "item", None))):
+        item = value.item()
+        if isinstance(item, (bool, int, float)):
+            return item
+    return value
+
+
 def _toml_value(value: Any) -> str:
     """A Python value as the TOML text of a ``--set KEY=VALUE`` override."""
+    value = _numpy_scalar(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
@@ -162,8 +176,12 @@ class Scenario:
 def load_scenario(path: Union[str, PathLike], overrides: Overrides = None) -> Scenario:
     """Reads and validates a scenario file, with ``overrides`` applied as the CLI's ``--set``
     (a dict ``{"depth.k1": 0.2}`` or a list ``["depth.k1=0.2"]``). Raises
-    :class:`ScenarioError` naming the file, line, column and key of anything wrong."""
-    path = str(path)
+    :class:`ScenarioError` naming the file, line, column and key of anything wrong, and
+    TypeError for a ``path`` that is not a str or an os.PathLike."""
+    if not isinstance(path, (str, PathLike)):
+        raise TypeError(f"a scenario file is a str or an os.PathLike, not a {type(path).__name__}: "
+                        f"{path!r}")
+    path = os.fsdecode(os.fspath(path))
     o = _override_list(overrides)
     handle = _afsmc.read_scenario_file(path, o)  # the CLI's checks and messages
     with open(path, encoding="utf-8") as f:  # read and checked just now
@@ -259,19 +277,45 @@ def run(scenario: Union[Scenario, str, PathLike], overrides: Overrides = None,
     channel's sliding variable, e and its rate the error of the output the actuator drives
     (θ_d − θ for the depth channel), Ts the control period; u [the actuator's SI unit: rad for
     a fin] is saturated at the actuator's limit. An exception in f is raised again when the run
-    ends (the run holds the last command from then on)."""
+    ends (the run holds the last command from then on); a result that is not a number is a
+    TypeError naming the law; a non-finite one (NaN, ±inf) ends the run as ``diverged``, its
+    ``reason`` naming the law and the value. A law is registered for its run only: the run's
+    ``scenario`` flies again only with ``controllers`` given again (else ParameterError).
+
+    Ctrl-C (on the main thread) stops the run within about 1 % of it and raises
+    KeyboardInterrupt whose ``result`` attribute holds the partial :class:`Result` (the rows
+    flown so far, ``status`` "running")."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
         scenario = scenario.with_overrides(overrides)
-    if controllers:
-        laws = []
-        for channel, f in controllers.items():
-            name = f"{channel}:{getattr(f, '__qualname__', 'law')}:{id(f)}"
-            _afsmc.set_law(name, f)
-            laws += [f"{channel}.controller=python", f"{channel}.python.function={name}"]
-        scenario = scenario.with_overrides(laws)
-    return Result(scenario, _afsmc.run(scenario._handle))
+    registered: list[str] = []
+    try:
+        if controllers:
+            laws = []
+            for channel, f in controllers.items():
+                function = getattr(f, "__name__", None) or type(f).__name__
+                name = f"{channel}:{getattr(f, '__qualname__', function)}:{id(f)}"
+                _afsmc.acquire_law(name, f, f"the {channel} law {function}")
+                registered.append(name)
+                laws += [f"{channel}.controller=python", f"{channel}.python.function={name}"]
+            scenario = scenario.with_overrides(laws)
+        try:
+            handle = _afsmc.run(scenario._handle)
+        except BaseException as e:
+            partial = getattr(e, "_afsmc_run", None)
+            if partial is None:
+                raise
+            del e._afsmc_run
+            e.result = Result(scenario, partial)
+            if isinstance(e, KeyboardInterrupt) and not e.args:
+                e.args = (f"run interrupted at t = {e.result.t_end:g} s: "
+                          f"{e.result.trajectory.rows} rows flown (in the exception's .result)",)
+            raise
+    finally:  # the laws live as long as their run, no longer
+        for name in registered:
+            _afsmc.release_law(name)
+    return Result(scenario, handle)
 
 
 class CampaignResult:
@@ -360,16 +404,25 @@ def campaign(scenario: Union[Scenario, str, PathLike], runs: int = 0, vary: Any 
 
     ``vary``: ``{"vehicle.fin_coefficient_factor": "uniform(0.5, 2)"}`` (or ``--vary`` strings);
     ``grid``: ``{"depth.k1": (0.1, 0.3, 5)}`` (or ``"KEY=a:b:n"``), then ``runs`` must be 0 and
-    the grid's cells × ``realizations`` are flown. ``threads``: default all cores. The GIL is
-    released while it flies; Ctrl-C stops it cleanly — no new run starts, the runs in flight
-    finish — and raises KeyboardInterrupt whose ``campaign`` attribute holds the completed runs.
+    the grid's cells × ``realizations`` are flown. ``threads``: ≥ 1 (ValueError otherwise),
+    default (None) all cores. The GIL is released while it flies; Ctrl-C stops it cleanly — no
+    new run starts, the runs in flight finish — and raises KeyboardInterrupt whose ``campaign``
+    attribute holds the completed runs.
     Bad arguments raise :class:`CampaignError` or :class:`ScenarioError` before any run.
     """
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
         scenario = scenario.with_overrides(overrides)
-    threads = threads if threads is not None else (os.cpu_count() or 1)
+    if threads is None:
+        threads = os.cpu_count() or 1
+    else:
+        if isinstance(threads, bool) or not hasattr(threads, "__index__"):
+            raise TypeError(f"threads is an int or None, not a {type(threads).__name__}: "
+                            f"{threads!r}")
+        threads = operator.index(threads)
+        if threads < 1:
+            raise ValueError(f"threads must be ≥ 1, got {threads}")
     args = (runs, _assignments(vary, "vary"), scenario.overrides, seed, threads,
             _assignments(grid, "grid"), realizations)
     if os.path.isfile(scenario.source):

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -51,17 +52,70 @@ struct ScenarioHandle {
 
 // --- A law written in Python ------------------------------------------------------------------
 
-//! The Python callables the "python" law calls, by the name its `function` key gives. They are
-//! kept alive for the process (a law of a run may call one until the run ends).
-std::map<std::string, PyObject*>& python_laws() {
-  static auto* laws = new std::map<std::string, PyObject*>();  // never destroyed: no Py_DECREF
-  return *laws;                                                // after the interpreter is gone
+//! A Python callable the "python" law calls, registered under the name its `function` key gives
+//! by the runs that fly it (afsmc.run(..., controllers=...)): registered before the run, released
+//! after it, so that the callable (and all it holds) lives no longer than the runs that use it.
+struct RegisteredLaw {
+  PyObject* function = nullptr;  //!< a strong reference while count > 0
+  std::string label;             //!< "the depth law my_law", for messages
+  int count = 0;                 //!< the runs that registered it and have not released it yet
+};
+
+//! The registered laws by name. Never destroyed (no Py_DECREF after the interpreter is gone);
+//! every entry is erased, and its reference dropped, by its last release_law().
+std::map<std::string, RegisteredLaw>& python_laws() {
+  static auto* laws = new std::map<std::string, RegisteredLaw>();
+  return *laws;
 }
 std::mutex python_laws_mutex;
 
-//! The first exception a Python law raised in this thread's run, to re-raise after it.
-thread_local PyObject *law_error_type = nullptr, *law_error_value = nullptr,
-                      *law_error_trace = nullptr;
+//! Registers `f` under `name` for one run (with the GIL): a second registration of the same
+//! callable under the same name (another run of it, in another thread) counts, and the
+//! callable is released when the last of them is.
+void acquire_law(const std::string& name, const py::object& f, const std::string& label) {
+  if (!PyCallable_Check(f.ptr())) throw py::type_error(label + ": a law must be callable");
+  const std::lock_guard<std::mutex> lock(python_laws_mutex);
+  RegisteredLaw& law = python_laws()[name];
+  if (law.count == 0) {
+    law = {f.inc_ref().ptr(), label, 1};
+  } else if (law.function != f.ptr()) {
+    throw py::value_error("a Python law named '" + name + "' is registered to another callable");
+  } else {
+    ++law.count;
+  }
+}
+
+//! Ends one registration of `name` (with the GIL); the last one drops the callable.
+void release_law(const std::string& name) {
+  PyObject* released = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(python_laws_mutex);
+    const auto it = python_laws().find(name);
+    if (it == python_laws().end()) return;
+    if (--it->second.count == 0) {
+      released = it->second.function;
+      python_laws().erase(it);
+    }
+  }
+  Py_XDECREF(released);  // outside the lock: a __del__ may register a law of its own
+}
+
+//! What one run's Python laws and Ctrl-C leave for the end of the run (fly()): the first
+//! exception a law raised, a pending signal's exception.
+struct Flight {
+  std::optional<py::error_already_set> law_error;  //!< the first exception a law raised
+  std::optional<py::error_already_set> interrupt;  //!< KeyboardInterrupt (or a handler's error)
+  std::string missing_law;     //!< a law the scenario names that is not registered
+  bool never_flown = false;    //!< assembled only to be inspected: a missing law is no error
+  bool check_signals = false;  //!< on Python's main thread: its signal handlers run here
+  std::chrono::steady_clock::time_point last_check{};
+};
+
+//! The flight being assembled on this thread (fly()); its laws keep a pointer to it.
+thread_local Flight* current_flight = nullptr;
+
+//! Thrown out of the run's progress callback to stop a flight on Ctrl-C (caught in fly()).
+struct Interrupted {};
 
 struct PythonLawConfig {
   std::string function;  //!< a name given by afsmc.run(..., controllers=...)
@@ -74,8 +128,9 @@ void describe(afsmc::schema::Visitor& v, PythonLawConfig& c) {
 }
 
 //! u = f(s, e, ė, ẍ_d, Ts) in Python, every control period, saturated at the actuator limit.
-//! The GIL is taken for the call; an exception or a non-finite u holds the last command, and
-//! the exception is raised again when the run ends.
+//! The GIL is taken for the call. An exception holds the last command and is raised again when
+//! the run ends (a KeyboardInterrupt stops the run instead); a result that is not a number is
+//! a TypeError naming the law; a non-finite u ends the run as diverged (a NaN command).
 class PythonLaw {
  public:
   using Config = PythonLawConfig;
@@ -84,15 +139,24 @@ class PythonLaw {
       "a law written in Python, u = f(s, e, e_rate, desired_acceleration, Ts) (afsmc.run)"};
 
   PythonLaw(const Config& c, const afsmc::LawContext& context)
-      : name_(c.function), u_max_(context.u_max) {
+      : name_(c.function), u_max_(context.u_max), flight_(current_flight) {
     const std::lock_guard<std::mutex> lock(python_laws_mutex);
     const auto it = python_laws().find(name_);
-    if (it == python_laws().end())
-      throw afsmc::ParameterError("python.function", "no Python law named '" + name_ + "'");
-    f_ = it->second;
+    if (it == python_laws().end()) {
+      if (flight_ != nullptr && flight_->never_flown) return;  // step() is never called
+      if (flight_ != nullptr) flight_->missing_law = name_;
+      throw afsmc::ParameterError(
+          "function",
+          "no Python law named '" + name_ +
+              "' is registered: a law given by afsmc.run(..., controllers=...) lives only as "
+              "long as its run; give it again (controllers=...) to fly this scenario");
+    }
+    f_ = it->second.function;  // borrowed: the registration outlives the run (afsmc.run)
+    label_ = it->second.label;
   }
 
   afsmc::LawOutput step(const afsmc::LawInput& in, double Ts) noexcept {
+    if (non_finite_) return {u_raw_, u_raw_};
     if (!failed_) {
       try {
         call(in, Ts);
@@ -100,6 +164,7 @@ class PythonLaw {
         failed_ = true;
       }
     }
+    if (non_finite_) return {u_raw_, u_raw_};  // not saturated: the loop ends the run as diverged
     u_ = std::clamp(u_raw_, -u_max_, u_max_);
     return {u_, u_raw_};
   }
@@ -108,33 +173,59 @@ class PythonLaw {
   void report(afsmc::ReportSink& r) const { r.text("function", name_); }
 
  private:
-  //! u = f(...) with the GIL; the first exception is kept for the end of the run.
+
+  //! u = f(...) with the GIL: the arguments and the call are all it allocates.
   void call(const afsmc::LawInput& in, double Ts) {
     const py::gil_scoped_acquire gil;
     try {
-      const auto u =
-          py::handle(f_)(in.s, in.error, in.error_rate, in.desired_acceleration, Ts).cast<double>();
-      if (std::isfinite(u)) u_raw_ = u;
-    } catch (py::error_already_set& e) {
-      failed_ = true;
-      if (law_error_type == nullptr) {
-        e.restore();
-        PyErr_Fetch(&law_error_type, &law_error_value, &law_error_trace);
+      const py::float_ s(in.s), e(in.error), e_rate(in.error_rate), a(in.desired_acceleration),
+          ts(Ts);
+      PyObject* const args[] = {s.ptr(), e.ptr(), e_rate.ptr(), a.ptr(), ts.ptr()};
+      const auto result =
+          py::reinterpret_steal<py::object>(PyObject_Vectorcall(f_, args, 5, nullptr));
+      if (!result) throw py::error_already_set();
+      const double u = PyFloat_AsDouble(result.ptr());
+      if (u == -1.0 && PyErr_Occurred() != nullptr) not_a_number(result);
+      if (std::isfinite(u)) {
+        u_raw_ = u;
+      } else {  // the loop ends the run as diverged: "the depth command is +inf"
+        non_finite_ = true;
+        u_raw_ = u;
       }
-    } catch (const std::exception& e) {
-      failed_ = true;
-      if (law_error_type == nullptr) {
-        PyErr_SetString(PyExc_TypeError, e.what());  // e.g. a result that is not a number
-        PyErr_Fetch(&law_error_type, &law_error_value, &law_error_trace);
+    } catch (py::error_already_set& error) {
+      if (error.matches(PyExc_KeyboardInterrupt)) {  // Ctrl-C inside the law: stop the run
+        if (flight_ != nullptr && !flight_->interrupt) flight_->interrupt = std::move(error);
+        return;
       }
+      failed_ = true;
+      if (flight_ != nullptr && !flight_->law_error) flight_->law_error = std::move(error);
     }
   }
 
-  std::string name_;
+  //! Raises the TypeError of a result that is not a number (the GIL held, the conversion's
+  //! error set: it becomes the TypeError's cause).
+  [[noreturn]] void not_a_number(const py::object& result) const {
+    py::error_already_set cause;  // fetched: repr() runs with no error pending
+    std::string value;
+    try {
+      py::str r = py::repr(result);
+      if (py::len(r) > 80) r = py::str(r[py::slice(0, 77, 1)]) + py::str("...");
+      value = r.cast<std::string>();
+    } catch (py::error_already_set&) {
+      value = "?";
+    }
+    const std::string message =
+        label_ + " returned " + value + " (" + Py_TYPE(result.ptr())->tp_name + "), not a number";
+    py::raise_from(cause, PyExc_TypeError, message.c_str());
+    throw py::error_already_set();
+  }
+
+  std::string name_, label_;
   double u_max_;
+  Flight* flight_;
   PyObject* f_ = nullptr;
   double u_ = 0, u_raw_ = 0;
-  bool failed_ = false;
+  bool failed_ = false, non_finite_ = false;
 };
 
 //! A flown run: the run (its log, metrics, acceptance) and the scenario it flew.
@@ -157,22 +248,74 @@ std::shared_ptr<ScenarioHandle> read_path(const std::string& path,
   return s;
 }
 
+//! Makes `flight` the one the laws assembled on this thread report to, until destroyed (a law
+//! may fly a run of its own: the previous flight is restored).
+class FlightScope {
+ public:
+  explicit FlightScope(Flight& flight) noexcept : previous_(current_flight) {
+    current_flight = &flight;
+  }
+  FlightScope(const FlightScope&) = delete;
+  FlightScope& operator=(const FlightScope&) = delete;
+  ~FlightScope() { current_flight = previous_; }
+
+ private:
+  Flight* previous_;
+};
+
+//! Whether this thread is Python's main thread (the one its signal handlers run in); the GIL
+//! held.
+bool on_main_thread() {
+  const py::object main = py::module_::import("threading").attr("main_thread")();
+  return main.attr("ident").cast<unsigned long>() == PyThread_get_thread_ident();
+}
+
+//! Called by the run about every 1 % of it (the GIL released): on Python's main thread, at most
+//! every 10 ms, takes the GIL and runs the signal handlers (Ctrl-C); a pending exception of
+//! theirs, or a KeyboardInterrupt a law raised, stops the flight (Interrupted, caught in fly()).
+void check_signals(Flight& flight) {
+  if (!flight.interrupt && flight.check_signals) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - flight.last_check >= std::chrono::milliseconds(10)) {
+      flight.last_check = now;
+      const py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) flight.interrupt.emplace();  // fetches the error
+    }
+  }
+  if (flight.interrupt) throw Interrupted{};
+}
+
 //! Assembles and flies the scenario's run with the GIL released (the run touches no Python
-//! object), keeping its whole log.
+//! object but through its Python laws, which take the GIL), keeping its whole log. A law's
+//! exception is raised after the run; Ctrl-C stops the run and raises KeyboardInterrupt (or a
+//! signal handler's exception) with the partial run in its `_afsmc_run` attribute.
 std::shared_ptr<RunHandle> fly(const std::shared_ptr<const ScenarioHandle>& scenario) {
   auto r = std::make_shared<RunHandle>();
   r->scenario = scenario;
+  Flight flight;
+  flight.check_signals = on_main_thread();
+  bool interrupted = false;
   {
     const py::gil_scoped_release release;
-    r->run = afsmc::io::assemble(scenario->read);
+    const FlightScope scope(flight);
+    try {
+      r->run = afsmc::io::assemble(scenario->read);
+    } catch (const ScenarioError& e) {  // a Python law no longer registered: ParameterError
+      if (flight.missing_law.empty()) throw;
+      throw afsmc::ParameterError(e.key(), e.message());
+    }
     (void)r->run->record();
-    r->run->run();
+    try {
+      r->run->run([&flight](double /*fraction*/) { check_signals(flight); });
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
   }
-  if (law_error_type != nullptr) {  // a Python law raised: raise it here
-    PyErr_Restore(law_error_type, law_error_value, law_error_trace);
-    law_error_type = law_error_value = law_error_trace = nullptr;
-    throw py::error_already_set();
+  if (interrupted) {  // the rows flown so far go with the exception
+    flight.interrupt->value().attr("_afsmc_run") = py::cast(r);
+    throw *flight.interrupt;
   }
+  if (flight.law_error) throw *flight.law_error;  // a Python law raised: raise it here
   return r;
 }
 
@@ -203,7 +346,7 @@ struct CampaignHandle {
 std::shared_ptr<CampaignHandle> fly_campaign(afsmc::io::CampaignOptions options, int threads) {
   auto h = std::make_shared<CampaignHandle>();
   h->campaign = std::make_unique<afsmc::io::Campaign>(std::move(options));
-  h->threads = std::max(1, threads);
+  h->threads = threads;
   std::atomic<bool> stop{false}, done{false};
   std::exception_ptr failure;
   const auto start = std::chrono::steady_clock::now();
@@ -490,13 +633,16 @@ PYBIND11_MODULE(_afsmc, m) {
   m.def(
       "channel_names",
       [](const ScenarioHandle& s) {
+        Flight inspection;  // the channels' names need no Python law
+        inspection.never_flown = true;
+        const FlightScope scope(inspection);
         const std::unique_ptr<afsmc::sim::Run> run = afsmc::io::assemble(s.read);
         std::vector<std::string> names;
         for (std::size_t c = 0; c < run->channel_count(); ++c)
           names.push_back(run->channel(c).name);
         return names;
       },
-      py::arg("scenario"));
+      py::arg("scenario").none(false));
   m.def("read_scenario", &read_text, py::arg("text"), py::arg("source"), py::arg("overrides"));
   m.def("read_scenario_file", &read_path, py::arg("path"), py::arg("overrides"));
 
@@ -520,19 +666,18 @@ PYBIND11_MODULE(_afsmc, m) {
       .def("metrics_json", [](const RunHandle& r) {
         return afsmc::io::metrics_json(*r.run, r.scenario->read.scenario);
       });
-  m.def("run", &fly, py::arg("scenario"));
+  m.def("run", &fly, py::arg("scenario").none(false));
 
   afsmc::register_law<PythonLaw>();  // before any scenario is read: controller = "python"
-  m.def(
-      "set_law",
-      [](const std::string& name, const py::object& f) {
-        if (!PyCallable_Check(f.ptr())) throw py::type_error("a law must be callable");
-        const std::lock_guard<std::mutex> lock(python_laws_mutex);
-        PyObject*& slot = python_laws()[name];
-        Py_XDECREF(slot);
-        slot = f.inc_ref().ptr();
-      },
-      py::arg("name"), py::arg("function"));
+  m.def("acquire_law", &acquire_law, py::arg("name"), py::arg("function"), py::arg("label"));
+  m.def("release_law", &release_law, py::arg("name"));
+  m.def("registered_laws", [] {
+    const std::lock_guard<std::mutex> lock(python_laws_mutex);
+    std::map<std::string, int> counts;
+    for (const auto& [name, law] : python_laws())
+      counts[name] = law.count;
+    return counts;
+  });
 
   py::register_exception<afsmc::io::CampaignError>(m, "CampaignError", PyExc_ValueError);
   py::class_<CampaignHandle, std::shared_ptr<CampaignHandle>>(m, "CampaignHandle")
@@ -554,6 +699,8 @@ PYBIND11_MODULE(_afsmc, m) {
       [](const std::string& file, std::int64_t runs, const std::vector<std::string>& vary,
          const std::vector<std::string>& sets, std::optional<std::uint64_t> seed, int threads,
          const std::vector<std::string>& grid, std::int64_t realizations) {
+        if (threads < 1)
+          throw py::value_error("threads must be ≥ 1, got " + std::to_string(threads));
         afsmc::io::CampaignOptions o;
         o.scenario_file = file;
         o.runs = runs;

@@ -161,7 +161,8 @@ TEST(SampledLoop, ANonFiniteCommandEndsTheRunAtTheLastFiniteRow) {
   (void)loop.record();
   loop.run();
   EXPECT_EQ(loop.status().code, RunStatus::Code::diverged);
-  EXPECT_EQ(loop.status().reason, "the command is not finite");
+  EXPECT_EQ(loop.status().reason,
+            "the " + std::string(loop.plant().channel(0).name) + " command is nan");
   EXPECT_NEAR(loop.status().t, 2.0, 1e-9);
   const auto& tr = loop.trajectory();
   ASSERT_GT(tr.rows(), 150U);

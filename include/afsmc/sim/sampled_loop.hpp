@@ -176,7 +176,7 @@ class SampledLoop {
       r[c] = sample(references_[c], t);
     const auto measured = plant_.measure(x_);
     const auto command = autopilot_.step(t, measured, r, timing_.Ts);
-    if (!all_finite(command)) return stop(t, "the command is not finite");
+    if (!all_finite(command)) return stop(t, non_finite_command(command));
     if (k_ % timing_.log_every == 0 || k_ == timing_.steps) {
       // A non-finite value is never data: the run ends at the last finite row.
       if (const char* column = log(t, command, r))
@@ -298,6 +298,25 @@ class SampledLoop {
     return v.allFinite();
   }
   static bool all_finite(double v) noexcept { return std::isfinite(v); }
+  template <class D>
+  static double component(const Eigen::DenseBase<D>& v, std::size_t c) noexcept {
+    return v(static_cast<Eigen::Index>(c));
+  }
+  static double component(double v, std::size_t /*c*/) noexcept { return v; }
+
+  // Why a command is not finite: "the depth command is nan" (its first non-finite channel).
+  template <class Command>
+  std::string non_finite_command(const Command& command) const {
+    for (std::size_t c = 0; c < C; ++c) {
+      const double u = component(command, c);
+      if (!std::isfinite(u))
+        return "the " + std::string(plant_.channel(c).name) + " command is " +
+               (std::isnan(u) ? "nan"
+                : u > 0       ? "+inf"
+                              : "-inf");
+    }
+    return "the command is not finite";
+  }
 
   P plant_;
   A autopilot_;
