@@ -220,6 +220,7 @@ int run_campaign_command(const CampaignCommand& command) {
   }
   if (!root) return interrupted ? kInterrupted : kOk;
 
+  bool figures_failed = false;  // exit 1 once published (the message names them)
   try {
     const io::CampaignResults& merged = results;
     const io::CampaignExecution execution{
@@ -229,6 +230,7 @@ int run_campaign_command(const CampaignCommand& command) {
         io::write_campaign_outputs(staging, *campaign, merged, execution, command.figures);
     folder->publish();
     if (!figures.message.empty()) std::fprintf(stderr, "%s\n", figures.message.c_str());
+    figures_failed = !figures.failed.empty();
     const io::CampaignSummary s = io::summarize_campaign(merged);
     std::printf(
         "campaign %s: %lld of %lld runs%s: %lld finished (%lld failed the acceptance), %lld "
@@ -244,7 +246,7 @@ int run_campaign_command(const CampaignCommand& command) {
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
   }
-  return interrupted ? kInterrupted : kOk;
+  return interrupted ? kInterrupted : figures_failed ? kFailure : kOk;
 }
 
 int run_sweep_command(const SweepCommand& command) {
@@ -285,6 +287,7 @@ int run_sweep_command(const SweepCommand& command) {
   const int threads =
       command.threads > 0 ? command.threads : std::max(1, tbb::info::default_concurrency());
   std::vector<io::CampaignResults> results(campaigns.size());
+  bool figures_failed = false;  // exit 1 once published (the messages name them)
   try {
     const Clock::time_point start = Clock::now();
     std::size_t flown = 0;  // the controllers whose campaign started
@@ -302,6 +305,7 @@ int run_sweep_command(const SweepCommand& command) {
           staging / io::safe_folder_name(command.controllers[k].first, "controller"), *campaigns[k],
           results[k], execution, command.figures);
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
+      figures_failed = figures_failed || !f.failed.empty();
     }
     // A controller is interrupted when the stop came while it flew (fewer runs than asked) or
     // before its turn (none).
@@ -321,6 +325,7 @@ int run_sweep_command(const SweepCommand& command) {
       const io::FigureReport f = io::render_figure_scripts(
           staging / "figures", io::sweep_figure_scripts(title, entries, metric));
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
+      figures_failed = figures_failed || !f.failed.empty();
     }
     folder->publish();
     std::fputs(md.c_str(), stdout);
@@ -336,7 +341,7 @@ int run_sweep_command(const SweepCommand& command) {
   } catch (const std::exception& e) {
     return print_error(e, kFailure);
   }
-  return g_interrupted.load() ? kInterrupted : kOk;
+  return g_interrupted.load() ? kInterrupted : figures_failed ? kFailure : kOk;
 }
 
 }  // namespace afsmc::app

@@ -59,7 +59,8 @@ constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3, kInterrupted 
 constexpr const char* kExitStatusHelp =
     "Exit status:\n"
     "  0    done (campaign, sweep: the runs were flown; their failures are data)\n"
-    "  1    an error that is not the input's (e.g. a folder not writable, a full disk)\n"
+    "  1    an error that is not the input's (e.g. a folder not writable, a full disk), or\n"
+    "       figures gnuplot could not draw (the data is published; the message names them)\n"
     "  2    bad input, nothing written: the message names the file, line, column and key; also\n"
     "       an --out that afsmc may not replace (not its own folder: --force) or that another\n"
     "       afsmc process is writing\n"
@@ -134,13 +135,33 @@ fs::path default_out(std::string_view prefix, const Scenario& s, const fs::path&
 }
 
 // Waits for the figures `figures` draws in the background (one gnuplot per folder, started as
-// each folder is written); one line on stderr about them.
-void wait_for_figures(io::FigureRenderer& figures, const char* what,
-                      std::chrono::steady_clock::time_point since) {
+// each folder is written); one line on stderr about them. The figures gnuplot could not draw
+// (an error, its timeout), by name: the command then exits 1 once its folder is published.
+std::vector<std::string> wait_for_figures(io::FigureRenderer& figures, const char* what,
+                                          std::chrono::steady_clock::time_point since) {
   std::fprintf(stderr, "figures: %s …", what);
   const std::vector<io::FigureReport> reports = figures.wait();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
   std::fprintf(stderr, " done: %s\n", io::figure_summary(reports, s).c_str());
+  std::vector<std::string> failed;
+  for (const io::FigureReport& r : reports)
+    failed.insert(failed.end(), r.failed.begin(), r.failed.end());
+  return failed;
+}
+
+// The exit status of a command whose folder is published: a divergence first, then figures
+// that were asked for and not drawn (named on stderr).
+int exit_status(const std::vector<RunSummary>& runs, const std::vector<std::string>& failed) {
+  for (const auto& r : runs)
+    if (r.status.code == RunStatus::Code::diverged) return kDiverged;
+  if (failed.empty()) return kOk;
+  std::fprintf(stderr,
+               "error: %zu figure%s not drawn (%s): the folder holds the data and every figure's "
+               "script; draw them with `gnuplot figures.gp` in its figures/ folder, or raise "
+               "AFSMC_GNUPLOT_TIMEOUT_S\n",
+               failed.size(), failed.size() == 1 ? "" : "s",
+               fmt::format("{}", fmt::join(failed, ", ")).c_str());
+  return kFailure;
 }
 
 // Flies `run` (assembled from `read`) and writes its outputs into `out` (a staging folder);
@@ -417,12 +438,6 @@ const CLI::Validator kSeedValidator(
     },
     "SEED", "seed");
 
-int exit_status(const std::vector<RunSummary>& runs) {
-  for (const auto& r : runs)
-    if (r.status.code == RunStatus::Code::diverged) return kDiverged;
-  return kOk;
-}
-
 }  // namespace
 
 int run_command_line(int argc, char** argv) {
@@ -652,10 +667,11 @@ int run_command_line(int argc, char** argv) {
       if (!no_figures) figures.emplace();
       const RunSummary r = run_one(s, std::move(assembled), scenario_file, folder.path(), out_dir,
                                    figures ? &*figures : nullptr);
-      if (figures) wait_for_figures(*figures, "1 run", start);
+      std::vector<std::string> failed;
+      if (figures) failed = wait_for_figures(*figures, "1 run", start);
       folder.publish();
       print_lines({r});
-      return exit_status({r});
+      return exit_status({r}, failed);
     }
     if (cmp->parsed()) {
       if (const int refused = refuse_under_launcher("compare")) return refused;
@@ -670,11 +686,12 @@ int run_command_line(int argc, char** argv) {
       if (!no_figures) figures.emplace();
       const auto [runs, table] = compare(std::move(prepared), scenario_file, folder.path(), out_dir,
                                          figures ? &*figures : nullptr);
-      if (figures) wait_for_figures(*figures, "the runs and the overlays", start);
+      std::vector<std::string> failed;
+      if (figures) failed = wait_for_figures(*figures, "the runs and the overlays", start);
       folder.publish();
       print_lines(runs);
       std::fputs(table.c_str(), stdout);
-      return exit_status(runs);
+      return exit_status(runs, failed);
     }
     if (paper->parsed()) {
       if (const int refused = refuse_under_launcher("paper")) return refused;
@@ -699,13 +716,14 @@ int run_command_line(int argc, char** argv) {
         runs.push_back(run_one(read, std::move(assembled[i]), file, folder.path() / name,
                                out_dir / name, figures ? &*figures : nullptr));
       }
-      if (figures) wait_for_figures(*figures, "4 runs", start);
+      std::vector<std::string> failed;
+      if (figures) failed = wait_for_figures(*figures, "4 runs", start);
       const std::string md = summary_markdown(runs);
       io::write_file_atomically(folder.path() / "summary.md", md);
       folder.publish();
       print_lines(runs);
       std::fputs(md.c_str(), stdout);
-      return exit_status(runs);
+      return exit_status(runs, failed);
     }
   } catch (const io::ScenarioError& e) {
     return print_error(e, kBadInput);

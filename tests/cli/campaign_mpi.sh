@@ -36,4 +36,15 @@ set -e
 if [ "$status" -ne 1 ]; then echo "missing plugin: exit $status"; echo "$output"; exit 1; fi
 test "$(grep -c 'MPI plugin could not be loaded' <<<"$output")" -eq 2
 test ! -e "$work/noplugin"
+# the commands that do not split their work refuse several ranks (each would run all of it into
+# one folder): exit 2, one message, nothing written
+for cmd in "run $scenario" "compare $scenario --controllers afsmc,smc" "sweep $scenario --grid current.mean_mps=0:1:2"; do
+  set +e
+  # shellcheck disable=SC2086
+  output=$("${launch[@]}" -n 2 "$afsmc" $cmd --no-figures --out "$work/one" 2>&1); status=$?
+  set -e
+  if [ "$status" -ne 2 ]; then echo "$cmd under mpirun: exit $status"; echo "$output"; exit 1; fi
+  test "$(grep -c 'runs in one process; under mpirun' <<<"$output")" -eq 1
+  test ! -e "$work/one" && test ! -e "$work/.one.lock"
+done
 echo "ok: runs.csv identical for 1, 2, 3 MPI ranks and the threaded campaign"

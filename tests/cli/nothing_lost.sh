@@ -156,4 +156,10 @@ test "$(grep -c '^afsmc,' swept/grid.csv)" -lt 1600 || fail "grid.csv lists ever
 grep -q '(interrupted)' swept/figures/*.gp || fail "the figures do not say interrupted"
 test ! -e swept/smc || fail "a folder for a controller that never flew"
 grep -q '"interrupted": true' swept/afsmc/summary.json || fail "afsmc's summary does not say interrupted"
+# 11. Figures asked for and not drawn (here: gnuplot's timeout cut to 1 ms, as a 20 000 s run
+#     hits the 60 s one) are an error: exit 1 naming them, the data published.
+o=$(AFSMC_GNUPLOT_TIMEOUT_S=0.001 "$afsmc" run "$scenario" --out figs "${short[@]}" 2>&1); s=$?
+test "$s" -eq 1 || fail "figures not drawn: exit $s: $o"
+grep -q "error: [0-9]* figures not drawn (.*depth" <<<"$o" || fail "message: $o"
+test -f figs/trajectory.csv && test -f figs/figures/depth.gp || fail "the data or the scripts were not published"
 echo "ok: nothing lost — foreign folders, the working folder, links, long names refused; own folders replaced; interrupts clean"
