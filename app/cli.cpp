@@ -259,6 +259,12 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
 }
 
 void print_trim(const io::ReadScenario& read) {
+  if (read.scenario.plant != PlantKind::remus100)
+    throw read.sources.error(
+        "plant", fmt::format("is \"{}\": afsmc trim solves the REMUS 100's straight-and-level "
+                             "trim; this plant has none to solve (its equilibrium is its "
+                             "reference): fly it with afsmc run",
+                             kPlantKinds.name(read.scenario.plant)));
   const remus::RemusConfig& c = read.scenario.remus();
   std::unique_ptr<remus::Remus100> plant;
   try {

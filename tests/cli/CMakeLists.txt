@@ -51,6 +51,10 @@ add_test(NAME cli.compare_no_controllers
          COMMAND ${expect} 2 "name at least one controller" $<TARGET_FILE:afsmc> compare
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --controllers , --no-figures
                  --out ${CMAKE_CURRENT_BINARY_DIR}/compare_none)
+# trim is the REMUS's: another plant's scenario gets a message naming its plant key.
+add_test(NAME cli.trim_other_plant
+         COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": afsmc trim solves the REMUS 100" $<TARGET_FILE:afsmc> trim
+                 ${PROJECT_SOURCE_DIR}/scenarios/ball-beam.toml)
 add_test(NAME cli.compare_unknown_controller
          COMMAND ${expect} 2 "--controllers afsmx: --controllers: 'afsmx' for the depth channel: \"afsmx\" is not one of.*did you mean \"afsmc\"" $<TARGET_FILE:afsmc> compare
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --controllers afsmx --no-figures
