@@ -17,8 +17,11 @@ namespace afsmc::benchmarks {
 //! and α the beam's angle (positive: the ball rolls toward −r),
 //!   (J_b/R² + M)·r̈ + M·g·sin α − M·r·α̇² = 0,
 //!   (M·r² + J + J_b)·α̈ + 2·M·r·ṙ·α̇ + M·g·r·cos α = τ − b·α̇,
-//! the full model: the ball's rotational inertia and the centrifugal term r·α̇² kept. b is a
-//! viscous friction at the pivot that the nominal model leaves out (a model error).
+//! Hauser's model: the ball's rotational inertia and the centrifugal term r·α̇² kept, the coupling
+//! of the ball's spin with the beam's rate (a term −J_b·ṙ·α̇/R of the exact rolling Lagrangian)
+//! and the ball's height above the beam's axis left out, as in the source
+//! (tests/plant/chain_physics_test.cpp derives both). b is a viscous friction at the pivot that
+//! the nominal model leaves out (a model error).
 struct BallBeamParameters {
   double ball_mass = 0.05;      //!< M [kg]
   double ball_radius = 0.01;    //!< R [m]
