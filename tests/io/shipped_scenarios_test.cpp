@@ -2,8 +2,10 @@
 // summary stored in tests/data/regression/NAME.txt (relative tolerance 1e-9, absolute 1e-12: the
 // same binary is bit-reproducible; the tolerance absorbs compiler differences between the Release
 // and the sanitizer builds). The paper and robust cases must also pass the acceptance of the
-// paper reproduction. Refresh the stored summaries, after a deliberate change, with
-//   AFSMC_UPDATE_REGRESSION=1 build/bin/io_tests --gtest_filter='ShippedScenarios*'
+// paper reproduction. Refresh one stored summary, after a deliberate change, with
+//   AFSMC_UPDATE_REGRESSION=NAME build/bin/io_tests --gtest_filter='*ShippedScenarios*'
+// (NAME: the scenario's file name without .toml): it prints what changed, key by key, and still
+// requires the acceptance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <span>
 #include <sstream>
@@ -63,22 +66,41 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
 
   const fs::path stored =
       fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" / (GetParam() + ".txt");
-  if (std::getenv("AFSMC_UPDATE_REGRESSION") != nullptr) {
+  std::map<std::string, double> want;
+  if (std::ifstream in(stored); in.good()) {
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream ss(line);
+      std::string key, eq, value;
+      ss >> key >> eq >> value;
+      want[key] = value == "nan" ? std::nan("") : std::stod(value);
+    }
+  }
+  // A deliberate change: one scenario's summary rewritten at a time, the change printed, and
+  // the acceptance still required.
+  if (const char* update = std::getenv("AFSMC_UPDATE_REGRESSION");
+      update != nullptr && GetParam() == update) {
+    std::ostringstream diff;
+    diff.precision(17);
+    for (const auto& [k, v] : got) {
+      const auto old = want.find(k);
+      if (old == want.end())
+        diff << "+ " << k << " = " << v << '\n';
+      else if (!(old->second == v || (std::isnan(old->second) && std::isnan(v))))
+        diff << "~ " << k << " = " << old->second << " -> " << v << '\n';
+    }
+    for (const auto& [k, v] : want)
+      if (!got.contains(k)) diff << "- " << k << " = " << v << '\n';
     std::ofstream out(stored);
     out.precision(17);
     for (const auto& [k, v] : got)
       out << k << " = " << v << '\n';
-    GTEST_SKIP() << "wrote " << stored;
+    std::cout << "wrote " << stored << (diff.str().empty() ? " (unchanged)\n" : ":\n")
+              << diff.str();
+    EXPECT_TRUE(afsmc::io::evaluate_acceptance(*sim).passed())
+        << GetParam() << " no longer passes its acceptance: summary written, but look again";
+    return;
   }
-  std::ifstream in(stored);
-  ASSERT_TRUE(in.good()) << "no stored summary " << stored;
-  std::map<std::string, double> want;
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ss(line);
-    std::string key, eq, value;
-    ss >> key >> eq >> value;
-    want[key] = value == "nan" ? std::nan("") : std::stod(value);
-  }
+  ASSERT_FALSE(want.empty()) << "no stored summary " << stored;
   ASSERT_EQ(want.size(), got.size());
   for (const auto& [key, expected] : want) {
     const double actual = got.at(key);
