@@ -177,3 +177,22 @@ void BM_TrajectoryCsvFmtReference(benchmark::State& bench) {
 BENCHMARK(BM_TrajectoryCsvFmtReference)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// A --set list override of N piecewise-linear points read with the scenario (linear in N; it
+// was quadratic: 20 000 points 60 s).
+void BM_ReadListOverride(benchmark::State& bench) {
+  const auto n = static_cast<int>(bench.range(0));
+  std::string o = "depth.reference.points_m=[";
+  for (int i = 0; i < n; ++i)
+    o += fmt::format("{}[{}, {}]", i ? ", " : "", i, i % 7 + 0.5);
+  o += "]";
+  const std::string base = "[depth.reference]\nkind = \"profile\"\n";
+  for (auto _ : bench)
+    benchmark::DoNotOptimize(afsmc::io::read_scenario(base, "profile.toml", {o}));
+  bench.SetComplexityN(n);
+}
+BENCHMARK(BM_ReadListOverride)
+    ->RangeMultiplier(10)
+    ->Range(2000, 200000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);

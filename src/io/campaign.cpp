@@ -45,6 +45,11 @@ Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
     if (options_.realizations < 1)
       throw CampaignError(
           fmt::format("--realizations: must be ≥ 1, got {}", options_.realizations));
+    // A sweep's grid.csv, heat maps and envelope tables are two-dimensional.
+    if (options_.grid.size() > kMaxGridAxes)
+      throw CampaignError(fmt::format("--grid {}: at most {} --grid axes, got {}",
+                                      options_.grid[kMaxGridAxes], kMaxGridAxes,
+                                      options_.grid.size()));
     std::int64_t runs = options_.realizations;
     for (const std::string& g : options_.grid) {
       try {

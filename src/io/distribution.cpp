@@ -42,6 +42,12 @@ double parse_number(std::string_view text, std::string_view whole) {
 
 }  // namespace
 
+double between(double a, double b, double t) noexcept {
+  const double width = b - a;
+  // a·(1 − t) + b·t when b − a overflows (a < 0 < b, each beyond half the largest double).
+  return std::isfinite(width) ? a + width * t : a * (1.0 - t) + b * t;
+}
+
 Distribution Distribution::parse(std::string_view text) {
   const std::string_view whole = trim(text);
   const auto open = whole.find('(');
@@ -107,7 +113,7 @@ double Distribution::draw(std::uint64_t seed) const noexcept {
       const double u = uniform01(rng);
       const double a = parameters[0], b = parameters[1];
       // a + (b − a)·u can round up to b for u close to 1: keep the draw in [a, b).
-      const double v = a + (b - a) * u;
+      const double v = between(a, b, u);
       return v < b ? v : std::nextafter(b, a);
     }
     case Kind::normal: {
@@ -127,7 +133,10 @@ double Distribution::draw(std::uint64_t seed) const noexcept {
 std::vector<double> Distribution::representatives() const {
   switch (kind) {
     case Kind::uniform:
-      return {0.5 * (parameters[0] + parameters[1]), parameters[0], parameters[1]};
+      return {std::isfinite(parameters[0] + parameters[1])
+                  ? 0.5 * (parameters[0] + parameters[1])
+                  : 0.5 * parameters[0] + 0.5 * parameters[1],
+              parameters[0], parameters[1]};
     case Kind::normal:
       return {parameters[0], parameters[0] - parameters[1], parameters[0] + parameters[1]};
     case Kind::choice:
@@ -190,8 +199,11 @@ VaryKey parse_grid_axis(std::string_view assignment) {
         fmt::format("--grid '{}': needs a < b for n > 1, got a = {}, b = {}", whole, a, b));
   Distribution d;
   d.kind = Distribution::Kind::choice;
+  const double width = b - a;
   for (int j = 0; j < n; ++j) {
-    double v = j == n - 1 && n > 1 ? b : a + (b - a) * j / std::max(1, n - 1);
+    double v = j == n - 1 && n > 1    ? b
+               : std::isfinite(width) ? a + width * j / std::max(1, n - 1)
+                                      : between(a, b, static_cast<double>(j) / std::max(1, n - 1));
     // A point that is zero up to rounding (−0.1 + 0.3/3) is zero.
     if (std::abs(v) <= 1e-12 * std::max(std::abs(a), std::abs(b))) v = 0.0;
     d.parameters.push_back(v);

@@ -42,9 +42,12 @@ struct TomlInternalError : std::logic_error {
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <optional>
 
 #include "afsmc/make_run.hpp"
+#include "afsmc/math/angle.hpp"
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
@@ -87,19 +90,59 @@ namespace {
 
 constexpr const char* kSetPrefix = "--set ";
 
-//! The values read so far (full key paths): what derived defaults are taken from; and which keys
-//! a --set gave (a value it inserts as plain text carries no source of its own).
+//! "--set KEY=VALUE", the name of an override in messages and sources: a control character as an
+//! escape (a line break as \n); an assignment longer than 160 characters cut after 120 (at a
+//! character boundary), with its length.
+std::string set_label(std::string_view assignment) {
+  constexpr std::size_t kShown = 160, kHead = 120;
+  std::string_view head = assignment;
+  if (assignment.size() > kShown) {
+    std::size_t cut = kHead;
+    while (cut > 0 && (static_cast<unsigned char>(assignment[cut]) & 0xC0) == 0x80)
+      --cut;
+    head = assignment.substr(0, cut);
+  }
+  std::string label = kSetPrefix;
+  for (const char ch : head) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '\n') {
+      label += "\\n";
+    } else if (ch == '\r') {
+      label += "\\r";
+    } else if ((c < 0x20 && ch != '\t') || c == 0x7f) {
+      label += fmt::format("\\x{:02X}", c);
+    } else {
+      label += ch;
+    }
+  }
+  if (head.size() < assignment.size()) label += fmt::format("… ({} characters)", assignment.size());
+  return label;
+}
+
+//! The keys a read met (full paths): those the document gives a value (leaf keys, and each entry
+//! of a table of named numbers), and every key the declarations asked for.
+struct KeyLists {
+  std::vector<std::string> given;
+  std::vector<std::string> declared;
+};
+
+//! The values read so far (full key paths): what derived defaults are taken from; which keys
+//! a --set gave or made (a value or a table it inserts as plain text carries no source of its
+//! own); the overrides whose value is not TOML (their text, now a string node).
 struct Reading {
   std::string file;
   SourceMap* sources = nullptr;
   std::map<std::string, double, std::less<>> numbers;
   std::map<std::string, std::string, std::less<>> set_by;  // key path → "--set KEY=VALUE"
+  std::map<std::string, std::string, std::less<>> raw;     // key path → the text given
+  std::string skip;           // a key read as if absent (assemble's diagnosis)
+  KeyLists* lists = nullptr;  // filled when not null
 };
 
 Source source_of(const toml::source_region& where, const std::string& file) {
-  const std::string path = where.path ? *where.path : file;
-  if (path.rfind(kSetPrefix, 0) == 0) return {path, 0, 0};  // a --set argument
-  return {path, static_cast<int>(where.begin.line), static_cast<int>(where.begin.column)};
+  if (where.path && where.path->rfind(kSetPrefix, 0) == 0) return {*where.path, 0, 0};  // --set
+  return {where.path ? *where.path : file, static_cast<int>(where.begin.line),
+          static_cast<int>(where.begin.column)};
 }
 
 [[noreturn]] void fail_at(const Source& s, const std::string& key, const std::string& message) {
@@ -110,6 +153,70 @@ Source source_of(const toml::source_region& where, const std::string& file) {
 // carry no source), the position of its value.
 const toml::source_region& where(const toml::key& k, const toml::node& value) {
   return k.source().path ? k.source() : value.source();
+}
+
+//! A text of the user's in a message: 'text', cut after 60 characters.
+std::string shown(std::string_view text) {
+  if (text.size() <= 60) return fmt::format("'{}'", text);
+  std::size_t cut = 60;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+    --cut;
+  return fmt::format("'{}…'", text.substr(0, cut));
+}
+
+//! Whether the text of an override that is not TOML may stand for a string: not empty, no quote,
+//! no control character, no blank at either end.
+bool plain_text(std::string_view s) {
+  if (s.empty() || s.front() == ' ' || s.front() == '\t' || s.back() == ' ' || s.back() == '\t')
+    return false;
+  return std::none_of(s.begin(), s.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return ch == '"' || ch == '\'' || c < 0x20 || c == 0x7f;
+  });
+}
+
+// Values in a degree unit are converted to radians when the run is assembled, by deg2rad
+// (x·π/180): beyond these magnitudes the result is not finite, below them it is 0.
+double largest_in_radians() {
+  static const double largest = [] {
+    double x = std::numeric_limits<double>::max();
+    if (std::isfinite(deg2rad(x))) return x;
+    x /= std::numbers::pi;
+    while (!std::isfinite(deg2rad(x)))
+      x = std::nextafter(x, 0.0);
+    while (std::isfinite(deg2rad(std::nextafter(x, schema::kInf))))
+      x = std::nextafter(x, schema::kInf);
+    return x;
+  }();
+  return largest;
+}
+double smallest_in_radians() {
+  static const double smallest = [] {
+    double x = std::numeric_limits<double>::denorm_min();
+    while (deg2rad(x) == 0.0)
+      x = std::nextafter(x, schema::kInf);
+    return x;
+  }();
+  return smallest;
+}
+
+//! Why `x`, in the unit `unit`, is not usable after its conversion to radians, or nullopt (units
+//! other than degrees: nullopt).
+std::optional<std::string> radians_problem(double x, std::string_view unit) {
+  if (!unit.starts_with("deg") || !std::isfinite(x)) return std::nullopt;
+  std::string u(unit);  // "deg_s2", the suffix of a reference key, as "deg/s2"
+  std::replace(u.begin(), u.end(), '_', '/');
+  const double r = deg2rad(x);
+  if (!std::isfinite(r))
+    return fmt::format(
+        "{} {} is not finite in radians (x·π/180 overflows a double): |value| must be at most {}",
+        schema::shortest(x), u, schema::shortest(largest_in_radians()));
+  if (r == 0.0 && x != 0.0)
+    return fmt::format(
+        "{} {} is 0 in radians (x·π/180 underflows a double): a value other than 0 must have a "
+        "magnitude of at least {}",
+        schema::shortest(x), u, schema::shortest(smallest_in_radians()));
+  return std::nullopt;
 }
 
 std::string_view type_name(const toml::node& n) {
@@ -188,6 +295,46 @@ bool valid_utf8(std::string_view s) {
   return true;
 }
 
+//! Collects the names of the top-level tables a declaration visits, and nothing else.
+class TableNames final : public schema::Visitor {
+ public:
+  std::vector<std::string> names;
+  void number(std::string_view, double&, const schema::Key&) override {}
+  void integer(std::string_view, std::int64_t&, std::int64_t, std::int64_t,
+               const schema::Key&) override {}
+  void boolean(std::string_view, bool&, const schema::Key&) override {}
+  void text(std::string_view, std::string&, const schema::Key&) override {}
+  void choice(std::string_view, std::size_t&, std::span<const schema::Choice>,
+              const schema::Key&) override {}
+  void numbers(std::string_view, std::vector<double>&, const schema::Key&) override {}
+  void pairs(std::string_view, std::vector<std::pair<double, double>>&, const schema::Bound&,
+             const schema::Key&) override {}
+  void named_numbers(std::string_view, std::vector<std::pair<std::string, double>>&,
+                     std::span<const std::string_view>, std::string_view,
+                     const schema::Key&) override {}
+  void table(std::string_view key, std::string_view, const Body&) override {
+    names.emplace_back(key);
+  }
+  void optional_table(std::string_view key, bool&, std::string_view, const Body&) override {
+    names.emplace_back(key);
+  }
+  void when(bool, std::string_view, const std::function<void()>& body) override { body(); }
+  void check(bool, std::string_view, std::string_view) override {}
+};
+
+//! The first plant other than `plant` with a top-level table `name`, or nullopt.
+std::optional<PlantKind> plant_with_table(std::string_view name, PlantKind plant) {
+  for (const PlantKind other : kPlantKindValues) {
+    if (other == plant) continue;
+    PlantConfig config = default_config(other);
+    TableNames tables;
+    std::visit([&](auto& c) { describe(tables, c); }, config);
+    if (std::find(tables.names.begin(), tables.names.end(), name) != tables.names.end())
+      return other;
+  }
+  return std::nullopt;
+}
+
 //! Reads the keys of one table as its declaration visits them; finish() rejects the others.
 class TomlReader final : public schema::Visitor {
  public:
@@ -216,9 +363,10 @@ class TomlReader final : public schema::Visitor {
       reading_.numbers[path] = value;
       return;
     }
-    if (!n->is_number()) fail(key, fmt::format("expected a number, got {}", type_name(*n)));
+    if (!n->is_number()) fail(key, mismatch(path, *n, "a number"));
     const double v = n->value<double>().value_or(std::nan(""));
     if (const auto problem = bound_problem(v, meta.bound)) fail(key, *problem);
+    if (const auto problem = radians_problem(v, meta.unit)) fail(key, *problem);
     value = v;
     reading_.numbers[path] = v;
   }
@@ -227,7 +375,7 @@ class TomlReader final : public schema::Visitor {
                const schema::Key& /*meta*/) override {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return;
-    if (!n->is_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*n)));
+    if (!n->is_integer()) fail(key, mismatch(full(key), *n, "an integer"));
     const std::int64_t v = n->as_integer()->get();
     if (v < lo || v > hi) fail(key, fmt::format("must be in [{}, {}], got {}", lo, hi, v));
     value = v;
@@ -236,7 +384,7 @@ class TomlReader final : public schema::Visitor {
   void boolean(std::string_view key, bool& value, const schema::Key& /*meta*/) override {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return;
-    if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got {}", type_name(*n)));
+    if (!n->is_boolean()) fail(key, mismatch(full(key), *n, "true or false"));
     value = n->as_boolean()->get();
   }
 
@@ -244,6 +392,7 @@ class TomlReader final : public schema::Visitor {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return;
     if (!n->is_string()) fail(key, fmt::format("expected a string, got {}", type_name(*n)));
+    refuse_unless_plain(key, *n);
     const std::string& s = n->as_string()->get();
     if (!valid_utf8(s)) fail(key, "is not valid UTF-8");
     value = s;
@@ -255,6 +404,7 @@ class TomlReader final : public schema::Visitor {
     if (inactive_ || n == nullptr) return;
     if (!n->is_string())
       fail(key, fmt::format("expected one of {}, got {}", list(choices), type_name(*n)));
+    refuse_unless_plain(key, *n);
     const std::string& v = n->as_string()->get();
     for (std::size_t i = 0; i < choices.size(); ++i) {
       if (choices[i].name == v) {
@@ -274,7 +424,7 @@ class TomlReader final : public schema::Visitor {
     if (a == nullptr) return;
     std::vector<double> out;
     for (std::size_t i = 0; i < a->size(); ++i)
-      out.push_back(element(*a->get(i), fmt::format("{}[{}]", key, i), meta.bound));
+      out.push_back(element(*a->get(i), fmt::format("{}[{}]", key, i), meta.bound, meta.unit));
     values = std::move(out);
   }
 
@@ -287,12 +437,12 @@ class TomlReader final : public schema::Visitor {
       const toml::node& e = *a->get(i);
       const std::string name = fmt::format("{}[{}]", key, i);
       const toml::array* pair = e.as_array();
-      const Source at = source_of(e.source(), reading_.file);
       if (pair == nullptr || pair->size() != 2)
-        fail_at(at, full(name), fmt::format("expected a pair [a, b], got {}", type_name(e)));
-      reading_.sources->keys[full(name)] = at;
-      out.emplace_back(element(*pair->get(0), name + "[0]", first),
-                       element(*pair->get(1), name + "[1]", meta.bound));
+        fail_at(source_of(e.source(), reading_.file), full(name),
+                fmt::format("expected a pair [a, b], got {}", type_name(e)));
+      note_element(e, name);
+      out.emplace_back(element(*pair->get(0), name + "[0]", first, {}),
+                       element(*pair->get(1), name + "[1]", meta.bound, meta.unit));
     }
     values = std::move(out);
   }
@@ -303,24 +453,25 @@ class TomlReader final : public schema::Visitor {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return;
     const toml::table* t = n->as_table();
-    if (t == nullptr) fail(key, fmt::format("expected a table, got {}", type_name(*n)));
+    if (t == nullptr) fail(key, mismatch(full(key), *n, "a table"));
     record(key, *n);
     std::vector<std::pair<std::string, double>> out;
     for (auto&& [k, node] : *t) {
       const std::string_view name = k.str();
       const std::string path = full(key) + "." + std::string(name);
-      const Source at = this->at(key, where(k, node));
+      if (path == reading_.skip) continue;
+      const Source at = this->at(std::string(key) + "." + std::string(name), where(k, node));
       if (std::find(names.begin(), names.end(), name) == names.end()) {
         const std::string hint = did_you_mean(name, names);
         fail_at(at, path,
                 fmt::format("unknown {}{}", item,
                             hint.empty() ? "" : fmt::format("; did you mean \"{}\"?", hint)));
       }
-      if (!node.is_number())
-        fail_at(at, path, fmt::format("expected a number, got {}", type_name(node)));
+      if (!node.is_number()) fail_at(at, path, mismatch(path, node, "a number"));
       const double v = node.value<double>().value_or(std::nan(""));
       if (const auto problem = bound_problem(v, meta.bound)) fail_at(at, path, *problem);
       reading_.sources->keys[path] = at;
+      if (reading_.lists != nullptr) reading_.lists->given.push_back(path);
       out.emplace_back(std::string(name), v);
     }
     values = std::move(out);
@@ -333,7 +484,7 @@ class TomlReader final : public schema::Visitor {
     const toml::table* t = &kEmpty;
     if (n != nullptr) {
       t = n->as_table();
-      if (t == nullptr) fail(key, fmt::format("expected a table, got {}", type_name(*n)));
+      if (t == nullptr) fail(key, mismatch(full(key), *n, "a table"));
       record(key, *n);
     }
     TomlReader sub(*t, full(key), reading_);
@@ -346,7 +497,7 @@ class TomlReader final : public schema::Visitor {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return;
     const toml::table* t = n->as_table();
-    if (t == nullptr) fail(key, fmt::format("expected a table, got {}", type_name(*n)));
+    if (t == nullptr) fail(key, mismatch(full(key), *n, "a table"));
     record(key, *n);
     present = true;
     TomlReader sub(*t, full(key), reading_);
@@ -381,7 +532,8 @@ class TomlReader final : public schema::Visitor {
 
   //! Every key of the table that no declaration asked for is an error: one that exists only under
   //! another condition says so, the others get a did-you-mean.
-  void finish() const {
+  //! At the top level, `plant` is the scenario's: a table of another plant's says so.
+  void finish(std::optional<PlantKind> plant = std::nullopt) const {
     for (auto&& [k, v] : table_) {
       const std::string_view name = k.str();
       if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
@@ -391,6 +543,12 @@ class TomlReader final : public schema::Visitor {
       if (other != conditional_.end())
         fail_at(at, full(name),
                 fmt::format("not used here: it exists only when {}", other->second));
+      if (plant)
+        if (const auto owner = plant_with_table(name, *plant))
+          fail_at(at, full(name),
+                  fmt::format("unknown key: a table of plant = \"{}\", and this scenario's plant "
+                              "is \"{}\"",
+                              kPlantKinds.name(*owner), kPlantKinds.name(*plant)));
       std::vector<std::string_view> names(known_.begin(), known_.end());
       for (const auto& c : conditional_)
         names.push_back(c.first);
@@ -413,9 +571,43 @@ class TomlReader final : public schema::Visitor {
       return nullptr;
     }
     known_.emplace_back(key);
+    const std::string path = full(key);
+    if (reading_.lists != nullptr) reading_.lists->declared.push_back(path);
+    if (path == reading_.skip) return nullptr;
     const toml::node* n = table_.get(key);
-    if (n != nullptr) record(key, *n);
+    if (n != nullptr) {
+      record(key, *n);
+      if (reading_.lists != nullptr && !n->is_table()) reading_.lists->given.push_back(path);
+    }
     return n;
+  }
+
+  // The text of the override that gave `path` when it was not TOML (now the string node `n`).
+  [[nodiscard]] const std::string* raw_of(const std::string& path, const toml::node& n) const {
+    if (!n.is_string()) return nullptr;
+    const auto it = reading_.raw.find(path);
+    return it == reading_.raw.end() ? nullptr : &it->second;
+  }
+
+  // "expected X, got Y"; for an override's text that is not TOML, that it is not.
+  [[nodiscard]] std::string mismatch(const std::string& path, const toml::node& n,
+                                     std::string_view expected) const {
+    if (const std::string* raw = raw_of(path, n))
+      return raw->empty()
+                 ? fmt::format("no value after '=' (expected {})", expected)
+                 : fmt::format("{} is not a TOML value (expected {})", shown(*raw), expected);
+    return fmt::format("expected {}, got {}", expected, type_name(n));
+  }
+
+  // A string key given by an override whose text is not TOML takes it as a string only when it is
+  // plain text (plain_text).
+  void refuse_unless_plain(std::string_view key, const toml::node& n) const {
+    const std::string* raw = raw_of(full(key), n);
+    if (raw == nullptr || plain_text(*raw)) return;
+    if (raw->empty()) fail(key, "no value after '=' (an empty string is \"\")");
+    fail(key, fmt::format("{} is not a TOML value: text with a quote, a control character or a "
+                          "blank at either end must be a TOML string (e.g. name=\"my run\")",
+                          shown(*raw)));
   }
 
   // Where the value of `key` (a key of this table, or an element "b0[2]") came from.
@@ -441,18 +633,30 @@ class TomlReader final : public schema::Visitor {
     const toml::node* n = take(key);
     if (inactive_ || n == nullptr) return nullptr;
     const toml::array* a = n->as_array();
-    if (a == nullptr) fail(key, fmt::format("expected an array, got {}", type_name(*n)));
+    if (a == nullptr) fail(key, mismatch(full(key), *n, "an array"));
     return a;
   }
 
-  double element(const toml::node& e, const std::string& name, const schema::Bound& bound) {
-    const Source at = source_of(e.source(), reading_.file);
-    if (!e.is_number())
-      fail_at(at, full(name), fmt::format("expected a number, got {}", type_name(e)));
+  double element(const toml::node& e, const std::string& name, const schema::Bound& bound,
+                 std::string_view unit) {
+    const auto fail_here = [&](const std::string& message) {
+      fail_at(source_of(e.source(), reading_.file), full(name), message);
+    };
+    if (!e.is_number()) fail_here(fmt::format("expected a number, got {}", type_name(e)));
     const double v = e.value<double>().value_or(std::nan(""));
-    if (const auto problem = bound_problem(v, bound)) fail_at(at, full(name), *problem);
-    reading_.sources->keys[full(name)] = at;
+    if (const auto problem = bound_problem(v, bound)) fail_here(*problem);
+    if (const auto problem = radians_problem(v, unit)) fail_here(*problem);
+    note_element(e, name);
     return v;
+  }
+
+  // Where an element of a list stands in the file, for the core's errors. An element of a list
+  // given by --set has no entry (the list's own names the override): a long list there costs no
+  // copy of the override's name per element.
+  void note_element(const toml::node& e, const std::string& name) {
+    const toml::source_region& region = e.source();
+    if (region.path && region.path->rfind(kSetPrefix, 0) == 0) return;
+    reading_.sources->keys[full(name)] = source_of(region, reading_.file);
   }
 
   static std::string list(std::span<const schema::Choice> choices) {
@@ -533,39 +737,235 @@ void check_ascii_outside_strings(std::string_view text, std::string_view source)
   }
 }
 
+// --- Duplicate keys: toml++ names the key relative to its table; the message names its path ---
+
+// A key path as written ("depth . afsmc", "a.\"b c\"") without the blanks outside quotes.
+std::string without_blanks(std::string_view key) {
+  std::string out;
+  char quote = 0;
+  for (const char c : key) {
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == ' ' || c == '\t') {
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+// Line `line` (1-based) of `text`.
+std::string_view line_of(std::string_view text, int line) {
+  std::size_t begin = 0;
+  for (int l = 1; l < line; ++l) {
+    begin = text.find('\n', begin);
+    if (begin == std::string_view::npos) return {};
+    ++begin;
+  }
+  const std::size_t end = text.find('\n', begin);
+  return text.substr(begin, end == std::string_view::npos ? std::string_view::npos : end - begin);
+}
+
+// The key of a key-value line: the text before its first '=' outside quotes.
+std::string key_of_line(std::string_view line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '=') {
+      return without_blanks(line.substr(0, i));
+    }
+  }
+  return without_blanks(line);
+}
+
+// The path of a table header line ("[depth.afsmc]", "[[a]]"), or nullopt.
+std::optional<std::string> header_of_line(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t");
+  if (first == std::string_view::npos || line[first] != '[') return std::nullopt;
+  std::string_view rest = line.substr(first);
+  rest.remove_prefix(rest.starts_with("[[") ? 2 : 1);
+  const auto close = rest.find(']');
+  if (close == std::string_view::npos) return std::nullopt;
+  return without_blanks(rest.substr(0, close));
+}
+
+// The table line `line` of `text` stands in: the path of the last header above it ("" at the top
+// level). One pass: comments, strings (multi-line ones too) and the lines of a multi-line array
+// or inline table ("  [0, 1]") are not headers.
+std::string table_above(std::string_view text, int line) {
+  std::string table;
+  int l = 1, depth = 0;  // depth: of the brackets and braces of values
+  bool line_start = true;
+  std::size_t i = 0;
+  const auto starts = [&](std::string_view s) { return text.substr(i, s.size()) == s; };
+  // Past the string opened at i (delimiter `close`), the lines it spans counted.
+  const auto skip_string = [&](std::string_view close, bool escapes, bool multiline) {
+    i += close.size();
+    while (i < text.size()) {
+      if (escapes && text[i] == '\\') {
+        if (i + 1 < text.size() && text[i + 1] == '\n') ++l;
+        i += 2;
+      } else if (starts(close)) {
+        i += close.size();
+        return;
+      } else if (text[i] == '\n') {
+        if (!multiline) return;
+        ++l;
+        ++i;
+      } else {
+        ++i;
+      }
+    }
+  };
+  while (i < text.size() && l < line) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++l;
+      ++i;
+      line_start = true;
+      continue;
+    }
+    if (line_start && (c == ' ' || c == '\t')) {
+      ++i;
+      continue;
+    }
+    if (line_start && depth == 0 && c == '[') {
+      const auto end = text.find('\n', i);
+      if (const auto h = header_of_line(
+              text.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i)))
+        table = *h;
+      i = end == std::string_view::npos ? text.size() : end;
+      continue;
+    }
+    line_start = false;
+    if (c == '#') {
+      while (i < text.size() && text[i] != '\n')
+        ++i;
+    } else if (starts(R"(""")")) {
+      skip_string(R"(""")", true, true);
+    } else if (starts("'''")) {
+      skip_string("'''", false, true);
+    } else if (c == '"') {
+      skip_string("\"", true, false);
+    } else if (c == '\'') {
+      skip_string("'", false, false);
+    } else {
+      if (c == '[' || c == '{') ++depth;
+      if ((c == ']' || c == '}') && depth > 0) --depth;
+      ++i;
+    }
+  }
+  return table;
+}
+
+// The full path of the key a toml++ "cannot redefine" error is about (at `line`, `column`), or
+// nullopt for any other error.
+std::optional<std::string> redefined_key(std::string_view text, int line, int column,
+                                         std::string_view description) {
+  if (description.find("redefine") == std::string_view::npos) return std::nullopt;
+  std::string quoted;  // toml++ quotes the key last: "… integer 'k1'"
+  if (const auto close = description.rfind('\''); close != std::string_view::npos && close > 0) {
+    const auto open = description.rfind('\'', close - 1);
+    if (open != std::string_view::npos) quoted = description.substr(open + 1, close - open - 1);
+  }
+  const std::string_view here = line_of(text, line);
+  if (description.find("table header") != std::string_view::npos) {  // headers are full paths
+    if (!quoted.empty()) return quoted;
+    return header_of_line(here);
+  }
+  std::string key = quoted.empty() ? key_of_line(here) : quoted;
+  // In an inline table ("a = {b = 1, b = 2}") the key is one of that table's.
+  const auto brace = here.find('{');
+  if (!quoted.empty() && brace != std::string_view::npos &&
+      brace + 1 < static_cast<std::size_t>(std::max(column, 1)))
+    key = key_of_line(here) + "." + key;
+  const std::string table = table_above(text, line);
+  return table.empty() ? key : table + "." + key;
+}
+
+// --- Reading ---------------------------------------------------------------------------------
+
+// The file's text as TOML; ScenarioError for a syntax error (a duplicate key by its path).
+toml::table parse_file(std::string_view text, std::string_view source) {
+  check_ascii_outside_strings(text, source);
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source();
+    const int line = static_cast<int>(at.begin.line), column = static_cast<int>(at.begin.column);
+    const std::string file = at.path ? *at.path : std::string(source);
+    const std::string_view description = e.description();
+    if (const auto key = redefined_key(text, line, column, description)) {
+      const auto colon = description.find(": ");
+      throw ScenarioError(
+          file, line, column, *key,
+          fmt::format("is defined twice ({})", colon == std::string_view::npos
+                                                   ? description
+                                                   : description.substr(colon + 2)));
+    }
+    throw ScenarioError(file, line, column, "(syntax)", std::string(description));
+  } catch (const detail::TomlInternalError& e) {
+    throw ScenarioError(
+        std::string(source), 0, 0, "(syntax)",
+        fmt::format("not valid TOML (the parser's internal check failed: {})", e.what()));
+  }
+}
+
 // --set key.path=value, inserted into the document before it is read.
-void apply_override(toml::table& root, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  const std::string where = kSetPrefix + assignment;
+void apply_override(toml::table& root, const std::string& assignment, Reading& reading) {
+  const std::string where = set_label(assignment);
   const auto fail_set = [&](const std::string& key, const std::string& message) {
     throw ScenarioError(where, 0, 0, key, message);
   };
+  const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     fail_set(assignment, "expected KEY=VALUE, e.g. depth.k1=0.2");
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
+  if (key.find_first_of("\r\n") != std::string::npos) fail_set(key, "a key with a line break");
+  // The TOML of "value = " + VALUE would read the lines after the first as more keys, dropped.
+  if (value.find_first_of("\r\n") != std::string::npos)
+    fail_set(key, "the value has a line break: an override is one value, on one line");
   const std::vector<std::string> parts = split(key, '.');
   for (const auto& p : parts)
     if (p.empty()) fail_set(key, "empty key segment");
   toml::table* table = &root;
+  std::string path;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    path += (i == 0 ? "" : ".") + parts[i];
     toml::node* next = table->get(parts[i]);
     if (next == nullptr) {
       table->insert(parts[i], toml::table{});
       next = table->get(parts[i]);
+      reading.set_by[path] = where;  // a table this override made: an error in it is the override's
     }
     if (!next->is_table()) fail_set(key, fmt::format("'{}' is not a table", parts[i]));
     table = next->as_table();
   }
-  // The value as TOML if it parses as one, else as a string (quoted, so that it still carries
-  // the --set as its source; text that is not even a TOML string goes in raw, and Reading::set_by
-  // names its source).
+  reading.set_by[key] = where;
+  // The value as TOML if it parses as one. Else its text, as a string node (quoted, so that it
+  // still carries the --set as its source; text that is not even a TOML string goes in raw, and
+  // Reading::set_by names its source), noted in Reading::raw: only a string key takes it, and
+  // only plain text (TomlReader::refuse_unless_plain).
   toml::table parsed;
+  bool is_toml = false;
   try {
     const std::string text = "value = " + value;
     check_ascii_outside_strings(text, where);
     parsed = toml::parse(text, where);
+    is_toml = true;
   } catch (const std::exception&) {  // not TOML (toml::parse_error, or ScenarioError above)
+  }
+  if (is_toml) {
+    reading.raw.erase(key);
+  } else {
+    reading.raw[key] = value;
     try {
       parsed = toml::parse("value = " + quoted_string(value), where);
     } catch (const std::exception&) {
@@ -576,35 +976,153 @@ void apply_override(toml::table& root, const std::string& assignment) {
   table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
 }
 
+// The scenario a parsed file and its overrides describe; `skip` (a full key path, or empty) is
+// read as if absent; `lists`, when not null, gets the keys given and declared.
+ReadScenario read_table(toml::table root, std::string_view source,
+                        const std::vector<std::string>& overrides, const std::string& skip,
+                        KeyLists* lists) {
+  ReadScenario out;
+  out.sources.file = std::string(source);
+  Reading reading{std::string(source), &out.sources, {}, {}, {}, skip, lists};
+  for (const auto& o : overrides)
+    apply_override(root, o, reading);
+  TomlReader top(root, "", reading);
+  describe(top, out.scenario);
+  top.finish(out.scenario.plant);
+  return out;
+}
+
+// Whether `path` is one of `keys`, or an element or entry of one ("a.b[2]", "a.b.c").
+bool covered(const std::vector<std::string>& keys, const std::string& path) {
+  return std::any_of(keys.begin(), keys.end(), [&](const std::string& k) {
+    return path == k || (path.size() > k.size() && path.starts_with(k) &&
+                         (path[k.size()] == '.' || path[k.size()] == '['));
+  });
+}
+
+}  // namespace
+
+namespace detail {
+//! What a scenario was read from (ReadScenario::document).
+struct ReadDocument {
+  std::string text;
+  std::string source;
+  std::vector<std::string> overrides;
+};
+}  // namespace detail
+
+namespace {
+
+// --- Which value a rejection of the core comes from (assemble) --------------------------------
+
+// What became of a scenario read again.
+struct Trial {
+  enum class Outcome { assembles, unreadable, rejected };
+  Outcome outcome = Outcome::unreadable;
+  std::string parameter;  // the key the core rejected
+};
+
+Trial trial(const toml::table& file, const detail::ReadDocument& d,
+            const std::vector<std::string>& overrides, const std::string& skip, KeyLists* lists) {
+  Trial t;
+  ReadScenario r;
+  try {
+    r = read_table(file, d.source, overrides, skip, lists);
+  } catch (const std::exception&) {
+    return t;
+  }
+  try {
+    (void)make_run(r.scenario);
+    t.outcome = Trial::Outcome::assembles;
+  } catch (const ParameterError& e) {
+    t.outcome = Trial::Outcome::rejected;
+    t.parameter = e.parameter();
+  } catch (const std::exception&) {
+  }
+  return t;
+}
+
+// The ScenarioError for the core's rejection `e` of the scenario `s`: at the source of the key it
+// names, unless that is not where the problem is. The scenario is read again: if the file
+// without the overrides assembles, the error names the one override without which it does; if
+// the key is one the scenario does not give (a default, or a name of the core's), the one given
+// key without which it does. A default that no one value explains says it is one.
+ScenarioError assembly_error(const ReadScenario& s, const ParameterError& e) {
+  const std::string& key = e.parameter();
+  ScenarioError plain = s.sources.error(key, e.message());
+  if (!s.document) return plain;
+  const detail::ReadDocument& d = *s.document;
+  toml::table file;
+  try {
+    file = parse_file(d.text, d.source);
+  } catch (const std::exception&) {
+    return plain;
+  }
+  using Outcome = Trial::Outcome;
+  KeyLists lists;
+  const Trial whole = trial(file, d, d.overrides, {}, &lists);
+  if (whole.outcome != Outcome::rejected || whole.parameter != key)
+    return plain;  // the scenario was changed after it was read: nothing to compare with
+  const bool given = covered(lists.given, key) ||
+                     std::any_of(lists.given.begin(), lists.given.end(), [&](const std::string& g) {
+                       return g.size() > key.size() && g.starts_with(key) && g[key.size()] == '.';
+                     });
+  const bool is_key = covered(lists.declared, key);
+  const std::string because =
+      fmt::format("with this value the run cannot be assembled: {}{}: {}", key,
+                  given || !is_key ? "" : " (at its default)", e.message());
+
+  // An override the file does without.
+  if (!d.overrides.empty() && plain.file().rfind(kSetPrefix, 0) != 0 &&
+      trial(file, d, {}, {}, nullptr).outcome == Outcome::assembles) {
+    std::optional<std::size_t> culprit;
+    if (d.overrides.size() == 1) {
+      culprit = 0;
+    } else {
+      for (std::size_t i = 0; i < d.overrides.size(); ++i) {
+        std::vector<std::string> others = d.overrides;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+        if (trial(file, d, others, {}, nullptr).outcome != Outcome::assembles) continue;
+        if (culprit) {  // more than one: none is the cause alone
+          culprit.reset();
+          break;
+        }
+        culprit = i;
+      }
+    }
+    if (culprit) {
+      const std::string& o = d.overrides[*culprit];
+      return {set_label(o), 0, 0, o.substr(0, o.find('=')), because};
+    }
+  }
+  if (given) return plain;
+
+  // A key the scenario does not give: the given key it comes from.
+  std::optional<std::string> culprit;
+  for (const std::string& g : lists.given) {
+    if (trial(file, d, d.overrides, g, nullptr).outcome != Outcome::assembles) continue;
+    if (culprit) {
+      culprit.reset();
+      break;
+    }
+    culprit = g;
+  }
+  if (culprit) return s.sources.error(*culprit, because);
+  if (!is_key) return plain;
+  return s.sources.error(
+      key, fmt::format("{} ({} is not given: its default is used)", e.message(), key));
+}
+
 }  // namespace
 
 ReadScenario read_scenario(std::string_view text, std::string_view source,
                            const std::vector<std::string>& overrides) {
-  check_ascii_outside_strings(text, source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    const auto& at = e.source();
-    throw ScenarioError(at.path ? *at.path : std::string(source), static_cast<int>(at.begin.line),
-                        static_cast<int>(at.begin.column), "(syntax)",
-                        std::string(e.description()));
-  } catch (const detail::TomlInternalError& e) {
-    throw ScenarioError(
-        std::string(source), 0, 0, "(syntax)",
-        fmt::format("not valid TOML (the parser's internal check failed: {})", e.what()));
-  }
-  for (const auto& o : overrides)
-    apply_override(root, o);
-
-  ReadScenario out;
-  out.sources.file = std::string(source);
-  Reading reading{std::string(source), &out.sources, {}, {}};
-  for (const auto& o : overrides)
-    reading.set_by[o.substr(0, o.find('='))] = kSetPrefix + o;
-  TomlReader top(root, "", reading);
-  describe(top, out.scenario);
-  top.finish();
+  ReadScenario out = read_table(parse_file(text, source), source, overrides, {}, nullptr);
+  auto document = std::make_shared<detail::ReadDocument>();
+  document->text = std::string(text);
+  document->source = std::string(source);
+  document->overrides = overrides;
+  out.document = std::move(document);
   return out;
 }
 
@@ -620,14 +1138,14 @@ Scenario load_scenario(const std::filesystem::path& file,
 
 Scenario parse_scenario(std::string_view text, std::string_view source,
                         const std::vector<std::string>& overrides) {
-  return read_scenario(text, source, overrides).scenario;
+  return read_table(parse_file(text, source), source, overrides, {}, nullptr).scenario;
 }
 
 std::unique_ptr<sim::Run> assemble(const ReadScenario& s) {
   try {
     return make_run(s.scenario);
   } catch (const ParameterError& e) {
-    throw s.sources.error(e.parameter(), e.message());
+    throw assembly_error(s, e);
   }
 }
 

@@ -88,6 +88,20 @@ TEST(CampaignValidation, RejectsBadArgumentsBeforeAnyRunNamingThem) {
   EXPECT_EQ(error_of(short_campaign(2, {"depth.k1=uniform(-0.1,0.3)"})), "");
 }
 
+// A sweep's tables and heat maps are two-dimensional: a third --grid axis is refused, naming it,
+// instead of being folded into the others.
+TEST(CampaignValidation, RefusesAThirdGridAxisNamingIt) {
+  CampaignOptions o = short_campaign(0);
+  o.grid = {"vehicle.fin_coefficient_factor=1:2:2", "current.max_mps=0.6:0.9:2",
+            "depth.k1=0.1:0.2:2"};
+  const std::string third = error_of(o);
+  EXPECT_NE(third.find("at most 2 --grid axes, got 3"), std::string::npos) << third;
+  EXPECT_NE(third.find("--grid depth.k1=0.1:0.2:2"), std::string::npos) << third;
+  o.grid.pop_back();
+  EXPECT_EQ(error_of(o), "");
+  EXPECT_EQ(Campaign(o).grid_axes(), 2U);
+}
+
 TEST(Campaign, OverridesApplySetsThenDrawsThenTheDerivedSeed) {
   CampaignOptions o =
       short_campaign(3, {"depth.k1=uniform(0.1,0.3)", "current.max_mps=choice(0.6,0.9)"});

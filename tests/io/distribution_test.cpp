@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "afsmc/random.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
 
 namespace {
@@ -99,6 +100,57 @@ TEST(DistributionDraw, UniformStaysInItsIntervalWithTheRightMean) {
   }
   // σ of the mean: 1.5/√12/√N ≈ 0.003
   EXPECT_NEAR(sum / kN, 1.75, 0.012);
+}
+
+// b − a beyond the largest double: a + (b − a)·U would be ±inf (or nan), clamped below b to one
+// value for every seed. The draws spread over [a, b) all the same, symmetric about 0 here.
+TEST(DistributionDraw, UniformOverAWidthBeyondADoubleStillDrawsTheWholeInterval) {
+  const Distribution d = Distribution::parse("uniform(-1e308,1e308)");
+  std::set<double> values;
+  int negative = 0;
+  constexpr int kN = 4000;
+  for (int i = 0; i < kN; ++i) {
+    const double v = d.draw(afsmc::io::vary_seed(5, i, 0));
+    ASSERT_TRUE(std::isfinite(v)) << v;
+    ASSERT_GE(v, -1e308);
+    ASSERT_LT(v, 1e308);
+    values.insert(v);
+    negative += v < 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(values.size(), kN * 99 / 100);
+  EXPECT_NEAR(negative, kN / 2, 4 * std::sqrt(kN / 4.0));  // 4σ of a fair count
+  // The mean stands first among the representatives, finite where a + b overflows.
+  const std::vector<double> r = Distribution::parse("uniform(1e308,1.7e308)").representatives();
+  ASSERT_EQ(r.size(), 3U);
+  EXPECT_TRUE(std::isfinite(r[0])) << r[0];
+  EXPECT_GT(r[0], 1e308);
+  EXPECT_LT(r[0], 1.7e308);
+  // An ordinary width draws exactly a + (b − a)·U, as before (campaigns reproduce their runs).
+  const Distribution ordinary = Distribution::parse("uniform(0.1,0.3)");
+  afsmc::Xoshiro256ss rng(afsmc::io::vary_seed(9, 3, 1));
+  EXPECT_EQ(ordinary.draw(afsmc::io::vary_seed(9, 3, 1)),
+            0.1 + (0.3 - 0.1) * afsmc::uniform01(rng));
+}
+
+// A --grid axis whose width overflows: every point finite, evenly spaced, the ends included.
+TEST(GridAxisPoints, AWidthBeyondADoubleGivesFiniteEvenlySpacedPoints) {
+  const std::vector<double> p =
+      afsmc::io::parse_grid_axis("vehicle.z0_m=-1e308:1e308:5").distribution.parameters;
+  ASSERT_EQ(p.size(), 5U);
+  EXPECT_EQ(p.front(), -1e308);
+  EXPECT_EQ(p.back(), 1e308);
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    EXPECT_TRUE(std::isfinite(p[j])) << j << ": " << p[j];
+    if (j > 0) {
+      EXPECT_LT(p[j - 1], p[j]) << j;
+    }
+  }
+  EXPECT_DOUBLE_EQ(p[1], -5e307);
+  EXPECT_EQ(p[2], 0.0);
+  EXPECT_DOUBLE_EQ(p[3], 5e307);
+  // One point: a.
+  EXPECT_EQ(afsmc::io::parse_grid_axis("vehicle.z0_m=-1e308:1e308:1").distribution.parameters,
+            std::vector<double>{-1e308});
 }
 
 TEST(DistributionDraw, NormalHasItsMeanAndSpread) {

@@ -44,6 +44,11 @@ inline void describe(schema::Visitor& v, SimulationConfig& s) {
           "must be an integer multiple of step_s = " + text(s.step_s));
   v.check(is_multiple(s.log_period_s, s.control_period_s), "log_period_s",
           "must be an integer multiple of control_period_s = " + text(s.control_period_s));
+  // A run of N = round(duration_s/control_period_s) control periods: at least one (N = 0 would
+  // fly nothing and report the run finished).
+  v.check(!(s.duration_s < s.control_period_s), "duration_s",
+          "must be >= control_period_s = " + text(s.control_period_s) +
+              ": a shorter run flies no control period");
   // Blame the key that makes the run too long: a tiny step, else the duration.
   const double steps = s.duration_s / s.step_s;
   v.check(!(steps > kMaxPlantSteps), s.step_s < SimulationConfig{}.step_s ? "step_s" : "duration_s",

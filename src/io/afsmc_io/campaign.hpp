@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -19,6 +20,9 @@ namespace afsmc::io {
 //! ≈ 1.3 GB.
 inline constexpr std::int64_t kMaxCampaignRuns = 10000000;
 
+//! The most --grid axes of a sweep (its tables and heat maps are two-dimensional).
+inline constexpr std::size_t kMaxGridAxes = 2;
+
 //! A campaign that cannot start (bad --runs, --vary, --set or scenario): nothing has run and
 //! nothing has been written. what() names the argument.
 class CampaignError : public std::invalid_argument {
@@ -34,8 +38,9 @@ struct CampaignOptions {
   std::vector<std::string> sets;        //!< "KEY=VALUE", as `afsmc run --set`, for every run
   std::optional<std::uint64_t> seed;    //!< campaign seed S; default: the scenario's seed
   std::filesystem::path keep_runs_dir;  //!< non-empty: each run's outputs into DIR/NNNN/
-  //! "KEY=a:b:n" (parse_grid_axis): the runs are the cells of the grid × `realizations` (runs
-  //! must then be 0), realization r of every cell flying the same seed and draws.
+  //! "KEY=a:b:n" (parse_grid_axis), at most kMaxGridAxes: the runs are the cells of the grid ×
+  //! `realizations` (runs must then be 0), realization r of every cell flying the same seed and
+  //! draws.
   std::vector<std::string> grid;
   std::int64_t realizations = 1;  //!< R ≥ 1 per grid cell
 };

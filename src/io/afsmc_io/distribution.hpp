@@ -30,9 +30,10 @@ struct Distribution {
   [[nodiscard]] static Distribution parse(std::string_view text);
 
   //! One value from the stream `seed` (see campaign_seeds.hpp): uniform a + (b − a)·U with U the
-  //! top 53 bits of the first Xoshiro256** output; normal mu + sigma·N with N the first value of
-  //! afsmc::NormalGenerator(seed) (Marsaglia's polar method); choice values[⌊U·n⌋]. Depends on
-  //! nothing but (parameters, seed): bit-identical on every thread, process and platform.
+  //! top 53 bits of the first Xoshiro256** output (a·(1 − U) + b·U when b − a overflows); normal mu
+  //! + sigma·N with N the first value of afsmc::NormalGenerator(seed) (Marsaglia's polar method);
+  //! choice values[⌊U·n⌋]. Depends on nothing but (parameters, seed): bit-identical on every
+  //! thread, process and platform.
   [[nodiscard]] double draw(std::uint64_t seed) const noexcept;
 
   //! Values that stand for the distribution when a campaign checks its keys before any run, in
@@ -62,9 +63,13 @@ struct VaryKey {
 };
 
 //! One --grid argument of `afsmc sweep`: "KEY=a:b:n", n ≥ 1 points evenly from a to b (both
-//! included; a < b when n > 1), as a VaryKey whose distribution is the choice of those points.
-//! Throws DistributionError naming the argument.
+//! included; a < b when n > 1; point j is a + (b − a)·j/(n − 1), or between() when b − a
+//! overflows), as a VaryKey whose distribution is the choice of those points. Throws
+//! DistributionError naming the argument.
 [[nodiscard]] VaryKey parse_grid_axis(std::string_view assignment);
+
+//! a + (b − a)·t, finite for finite a, b and t in [0, 1]: a·(1 − t) + b·t when b − a overflows.
+[[nodiscard]] double between(double a, double b, double t) noexcept;
 
 //! The most points of one grid axis.
 inline constexpr int kMaxGridPoints = 1000;

@@ -54,18 +54,31 @@ struct SourceMap {
   [[nodiscard]] ScenarioError error(const std::string& key, const std::string& message) const;
 };
 
+namespace detail {
+struct ReadDocument;  // what a scenario was read from (scenario_reader.cpp)
+}  // namespace detail
+
 //! A scenario and where its values came from.
 struct ReadScenario {
   Scenario scenario;
   SourceMap sources;
+  //! The text and the overrides it was read from: what assemble() reads again to find the key a
+  //! rejection of the core comes from. Null in a ReadScenario not made by read_scenario.
+  std::shared_ptr<const detail::ReadDocument> document;
 };
 
 //! Reads and validates a scenario file against the declarations of its keys (describe()).
 //! `overrides` are "key.path=value" strings (the CLI's --set), applied before validation with the
-//! same rules; a value is read as TOML (`depth.k1=0.2`, `depth.afsmc.b0=[0,0,0,0,0,0]`), else as
-//! a string (`depth.controller=smc`). Strict: unknown keys (with a did-you-mean, or naming the
-//! condition under which a key exists), wrong types, values out of their declared range and
-//! broken constraints throw ScenarioError.
+//! same rules; a value is read as TOML (`depth.k1=0.2`, `depth.afsmc.b0=[0,0,0,0,0,0]`). A value
+//! that is not TOML is, for a string key only, that text as a string (`depth.controller=smc`,
+//! `name=my run`) when it has no quote and no blank at either end; for any other key, or with a
+//! quote (`name="a`), it is an error naming the override. A value on more than one line is an
+//! error. In messages an override longer than 160 characters is shown abbreviated ("--set
+//! KEY=[[0, 1], … (N characters)"). Strict: unknown keys (with a did-you-mean, or naming the
+//! condition under which a key exists), duplicate keys (named by their full path), wrong types,
+//! values out of their declared range, a value in degrees that is not finite in radians or is 0
+//! there but not in degrees (x·π/180 overflows or underflows), and broken constraints throw
+//! ScenarioError.
 [[nodiscard]] ReadScenario read_scenario(std::string_view text, std::string_view source,
                                          const std::vector<std::string>& overrides = {});
 [[nodiscard]] ReadScenario read_scenario_file(const std::filesystem::path& file,
@@ -78,7 +91,11 @@ struct ReadScenario {
                                       const std::vector<std::string>& overrides = {});
 
 //! The run the scenario describes (make_run), with a value the core rejects reported as a
-//! ScenarioError at its source.
+//! ScenarioError at its source. When the core names a key the scenario does not give, or a key of
+//! the file while the file without the overrides assembles, the error names the value that makes
+//! the difference: the one override (else the one given key) without which the run assembles,
+//! "with this value the run cannot be assembled: KEY: MESSAGE"; a key left at its default that
+//! no single given value explains says so.
 [[nodiscard]] std::unique_ptr<sim::Run> assemble(const ReadScenario& scenario);
 
 //! Reads the file and assembles its run (ScenarioError for anything wrong).
