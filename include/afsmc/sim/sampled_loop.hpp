@@ -306,7 +306,7 @@ class SampledLoop {
 
   // Why a command is not finite: "the depth command is nan" (its first non-finite channel).
   template <class Command>
-  std::string non_finite_command(const Command& command) const {
+  [[nodiscard]] std::string non_finite_command(const Command& command) const {
     for (std::size_t c = 0; c < C; ++c) {
       const double u = component(command, c);
       if (!std::isfinite(u))
