@@ -173,7 +173,6 @@ class PythonLaw {
   void report(afsmc::ReportSink& r) const { r.text("function", name_); }
 
  private:
-
   //! u = f(...) with the GIL: the arguments and the call are all it allocates.
   void call(const afsmc::LawInput& in, double Ts) {
     const py::gil_scoped_acquire gil;
