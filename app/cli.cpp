@@ -329,7 +329,7 @@ std::vector<std::string> controller_overrides(const fs::path& file,
 // The controller specs of --controllers "afsmc,smc,smc/pid": none empty, none twice (each names
 // a folder of the outputs).
 std::vector<std::string> controller_specs(const std::string& list) {
-  const std::vector<std::string> specs = io::split(list, ',');
+  std::vector<std::string> specs = io::split(list, ',');
   if (std::all_of(specs.begin(), specs.end(), [](const std::string& s) { return s.empty(); }))
     throw io::ScenarioError("--controllers " + list, 0, 0, "--controllers",
                             "name at least one controller, e.g. afsmc,smc,pid");
