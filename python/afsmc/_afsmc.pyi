@@ -24,6 +24,7 @@ class ScenarioHandle:
 
 class RunHandle:
     columns: list[str]
+    disturbance_columns: list[str]
     rows: int
     status: str
     t_end: float

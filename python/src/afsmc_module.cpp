@@ -651,6 +651,11 @@ PYBIND11_MODULE(_afsmc, m) {
                                const auto c = r.run->columns();
                                return std::vector<std::string>(c.begin(), c.end());
                              })
+      .def_property_readonly("disturbance_columns",
+                             [](const RunHandle& r) {
+                               const auto c = r.run->disturbance_columns();
+                               return std::vector<std::string>(c.begin(), c.end());
+                             })
       .def("column",
            [](const py::object& self, const std::string& name) {
              return column(self, self.cast<const RunHandle&>(), name);

@@ -279,3 +279,31 @@ def test_numpy_scalars_are_override_values():
     for bad in (np.datetime64("2020-01-01"), np.complex64(1j), np.array([0.1, 0.2]), object()):
         with pytest.raises(TypeError, match="cannot give a"):
             afsmc.load_scenario(NOMINAL, overrides={"depth.k1": bad})
+
+
+# --- compare: the CLI's checks of --controllers and of the disturbance ------------------------
+
+
+@pytest.mark.parametrize("controllers, message", [
+    ("afsmc,afsmc", "'afsmc' is named twice"),
+    (["smc", "pid", "smc"], "'smc' is named twice"),
+    ("afsmc,,smc", "controller 2 of 3 is empty"),
+    (",", "name at least one controller"),
+    ([], "name at least one controller"),
+    ("smc/", "smc/: no controller for the heading channel"),
+])
+def test_compare_refuses_controllers_the_cli_refuses(controllers, message):
+    with pytest.raises(ValueError, match=message):
+        afsmc.compare(short(1.0), controllers)
+
+
+def test_compare_holds_only_when_the_disturbance_is_the_same():
+    disturbed = SOURCE / "scenarios" / "paper-disturbed.toml"
+    c = afsmc.compare(disturbed, ["afsmc", "smc"], overrides={"simulation.duration_s": 2.0})
+    assert set(c.results) == {"afsmc", "smc"}
+    a = c.results["afsmc"]
+    assert a._handle.disturbance_columns  # the current's columns
+    other = afsmc.run(disturbed, overrides={"simulation.duration_s": 2.0, "simulation.seed": 99})
+    with pytest.raises(RuntimeError, match="differs between 'afsmc' and 'other'"):
+        afsmc._check_same_disturbance({"afsmc": a, "other": other})
+    afsmc._check_same_disturbance({"afsmc": a, "smc": c.results["smc"]})  # no error
