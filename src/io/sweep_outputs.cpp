@@ -387,6 +387,7 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
   }
   const std::string key2 = first.vary()[1].key;
   for (const SweepEntry& e : entries) {
+    if (e.interrupted && flown_runs(e) == 0) continue;  // never flown: no map to draw
     const std::vector<SweepCell> cells = sweep_cells(*e.campaign, *e.results);
     const std::size_t n1 = a[0]->size(), n2 = a[1]->size();
     const std::size_t block = cells.size() / (n1 * n2);
@@ -416,7 +417,7 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
         "  set multiplot layout 1,2 title {} noenhanced font ',14'\n"
         "  set xlabel {} noenhanced\n  set ylabel {} noenhanced\n  set grid noxtics noytics\n"
         "  set tics out nomirror\n  unset key\n  set xrange {}\n  set yrange {}\n"
-        "  set title 'pass rate [%] (blank: every run rejected)'\n  set cbrange [0:100]\n"
+        "  set title 'pass rate [%] (blank: {})'\n  set cbrange [0:100]\n"
         "  set palette defined (0 '#d73027', 50 '#fee08b', 100 '#1a9850')\n"
         "  plot $cells using 1:2:3 with image{}\n"
         "  set title {}\n  set cbrange [*:*]\n"
@@ -425,8 +426,12 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
         gp::quote(fmt::format("{}: {}, {} realization{} per point", scenario, e.controller,
                               e.campaign->options().realizations,
                               e.campaign->options().realizations == 1 ? "" : "s")),
-        gp::quote(key1), gp::quote(key2), axis_range(*a[0]), axis_range(*a[1]), labels,
-        gp::quote(metric_label + ", over the finished runs (blank: none finished)"));
+        gp::quote(key1), gp::quote(key2), axis_range(*a[0]), axis_range(*a[1]),
+        e.interrupted ? "not flown (interrupted), or every run rejected" : "every run rejected",
+        labels,
+        gp::quote(metric_label + (e.interrupted
+                                      ? ", over the finished runs (blank: none)"
+                                      : ", over the finished runs (blank: none finished)")));
     s += gp::multi_output(name, body, 1400, 600);
     scripts.push_back({name, s});
   }

@@ -153,7 +153,8 @@ grep -q '^\*\*Interrupted\*\*' swept/envelope.md || fail "envelope.md does not s
 grep -q 'Never flown: smc' swept/envelope.md || fail "envelope.md does not say smc never flew: $(head -20 swept/envelope.md)"
 grep -q '^smc,' swept/grid.csv && fail "grid.csv lists points of a controller that never flew"
 test "$(grep -c '^afsmc,' swept/grid.csv)" -lt 1600 || fail "grid.csv lists every point of an interrupted controller"
-grep -q '(interrupted)' swept/figures/*.gp || fail "the figures do not say interrupted"
+grep -q "(interrupted)" swept/figures/heatmap_afsmc.gp && grep -q "not flown (interrupted)" swept/figures/heatmap_afsmc.gp || fail "the figures do not say interrupted"
+test ! -e swept/figures/heatmap_smc.gp || fail "a heat map for a controller that never flew"
 test ! -e swept/smc || fail "a folder for a controller that never flew"
 grep -q '"interrupted": true' swept/afsmc/summary.json || fail "afsmc's summary does not say interrupted"
 # 11. Figures asked for and not drawn (here: gnuplot's timeout cut to 1 ms, as a 20 000 s run
