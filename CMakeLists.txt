@@ -96,7 +96,7 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/afsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY src/io/afsmc_io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY app/afsmc_cli DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS afsmc_core afsmc_sim afsmc_io afsmc_cli EXPORT afsmcTargets)
+install(TARGETS afsmc_core afsmc_sim afsmc_runs afsmc_io afsmc_cli EXPORT afsmcTargets)
 set(AFSMC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/afsmc)
 install(EXPORT afsmcTargets NAMESPACE afsmc:: DESTINATION ${AFSMC_CMAKE_DIR})
 configure_package_config_file(cmake/afsmcConfig.cmake.in ${PROJECT_BINARY_DIR}/afsmcConfig.cmake

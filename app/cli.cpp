@@ -259,13 +259,14 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
 }
 
 void print_trim(const io::ReadScenario& read) {
-  if (read.scenario.plant != PlantKind::remus100)
+  const auto* remus = std::get_if<remus::RemusConfig>(&read.scenario.config);
+  if (remus == nullptr)
     throw read.sources.error(
         "plant", fmt::format("is \"{}\": afsmc trim solves the REMUS 100's straight-and-level "
                              "trim; this plant has none to solve (its equilibrium is its "
                              "reference): fly it with afsmc run",
-                             kPlantKinds.name(read.scenario.plant)));
-  const remus::RemusConfig& c = read.scenario.remus();
+                             kPlants.name(read.scenario.plant)));
+  const remus::RemusConfig& c = *remus;
   std::unique_ptr<remus::Remus100> plant;
   try {
     plant = std::make_unique<remus::Remus100>(remus::coefficients(c.vehicle),
@@ -482,14 +483,18 @@ int run_command_line(int argc, char** argv) {
   schema->add_option("--format", schema_format, "md (Markdown tables) or toml (annotated file)")
       ->check(CLI::IsMember({"md", "toml"}))
       ->capture_default_str();
-  std::string schema_plant = "remus100";
+  std::string schema_plant(Plants::choices.front().name);
+  bool list_plants = false;
   {
-    std::vector<std::string> plants(kPlantKindChoices.size());
-    std::transform(kPlantKindChoices.begin(), kPlantKindChoices.end(), plants.begin(),
+    std::vector<std::string> plants(Plants::choices.size());
+    std::transform(Plants::choices.begin(), Plants::choices.end(), plants.begin(),
                    [](const schema::Choice& c) { return std::string(c.name); });
     schema->add_option("--plant", schema_plant, "the plant whose scenario keys are printed")
         ->check(CLI::IsMember(plants))
         ->capture_default_str();
+    schema->add_flag("--list-plants", list_plants,
+                     "print the plants a scenario can fly (`plant = \"NAME\"`), one name per line, "
+                     "then exit");
   }
 
   auto* trim = app.add_subcommand("trim", "straight-and-level trim of the scenario's vehicle");
@@ -643,9 +648,14 @@ int run_command_line(int argc, char** argv) {
       return kOk;
     }
     if (schema->parsed()) {
-      PlantKind plant = PlantKind::remus100;
-      for (std::size_t i = 0; i < kPlantKindChoices.size(); ++i)
-        if (kPlantKindChoices[i].name == schema_plant) plant = kPlantKindValues[i];
+      if (list_plants) {
+        for (const schema::Choice& c : Plants::choices)
+          std::printf("%.*s\n", static_cast<int>(c.name.size()), c.name.data());
+        return kOk;
+      }
+      PlantId plant{};
+      for (const PlantId id : kPlantIds)
+        if (kPlants.name(id) == schema_plant) plant = id;
       std::fputs(
           (schema_format == "toml" ? io::schema_toml(plant) : io::schema_markdown(plant)).c_str(),
           stdout);

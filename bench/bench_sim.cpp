@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "afsmc/make_run.hpp"
+#include "afsmc/remus/assemble.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/csv_writer.hpp"
@@ -30,13 +31,13 @@ std::filesystem::path scenario_path(const char* name) {
 
 void BM_SimulationStep(benchmark::State& bench, const char* scenario) {
   const afsmc::Scenario s = afsmc::io::load_scenario(scenario_path(scenario));
-  auto sim =
-      std::make_unique<afsmc::remus::RemusLoop>(afsmc::remus::make_loop(s.remus(), s.simulation));
+  auto sim = std::make_unique<afsmc::remus::RemusLoop>(
+      afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation));
   for (auto _ : bench) {
     if (!sim->step()) {  // once per 20 000 steps: a fresh run, not timed
       bench.PauseTiming();
       sim = std::make_unique<afsmc::remus::RemusLoop>(
-          afsmc::remus::make_loop(s.remus(), s.simulation));
+          afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation));
       bench.ResumeTiming();
     }
   }

@@ -16,9 +16,13 @@ awk -v table="$table" '
   !skip { print }
 ' "$doc" > "$doc.tmp"
 mv "$doc.tmp" "$doc"
-# The benchmark plants' references in docs/plants.md.
+# Every other plant of the registry (the first, the default, is docs/scenarios.md's) in
+# docs/plants.md; a plant without its markers there is an error.
 doc=docs/plants.md
-for plant in ball_beam cart_pole tora; do
+mapfile -t plants < <("$afsmc" schema --list-plants | tail -n +2)
+for plant in "${plants[@]}"; do
+  grep -qx "<!-- key-reference:$plant:begin -->" "$doc" ||
+    { echo "$0: $doc has no <!-- key-reference:$plant:begin --> marker for plant $plant" >&2; exit 1; }
   "$afsmc" schema --format md --plant "$plant" > "$table"
   awk -v table="$table" -v begin="<!-- key-reference:$plant:begin -->" \
       -v end="<!-- key-reference:$plant:end -->" '

@@ -1,3 +1,11 @@
+# afsmc::runs — every plant's make_run (afsmc/make_run.hpp), each plant's loop instantiated in one
+# translation unit of its own, so that what reads or writes scenarios never compiles a loop.
+file(GLOB runs_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runs/*.cpp)
+add_library(afsmc_runs STATIC ${runs_sources})
+add_library(afsmc::runs ALIAS afsmc_runs)
+set_target_properties(afsmc_runs PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME runs)
+target_link_libraries(afsmc_runs PUBLIC afsmc::sim PRIVATE $<BUILD_INTERFACE:afsmc_build_flags>)
+
 # afsmc::io — scenario files, output writers and figures (files, TOML, processes live here,
 # never in the core). Its headers (afsmc_io/) need only the core; fmt, toml++ and oneTBB stay
 # inside.
@@ -19,5 +27,5 @@ target_include_directories(
   afsmc_io SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 # The manifest of every output folder names the version (output_folder.cpp).
 target_compile_definitions(afsmc_io PRIVATE AFSMC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(afsmc_io PUBLIC afsmc::sim
+target_link_libraries(afsmc_io PUBLIC afsmc::sim afsmc::runs
                                PRIVATE fmt::fmt TBB::tbb $<BUILD_INTERFACE:afsmc_build_flags>)

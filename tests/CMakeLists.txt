@@ -15,10 +15,6 @@ function(afsmc_add_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# afsmc::make_run compiled once for the tests that fly scenarios (tests/support/test_runs.hpp).
-add_library(afsmc_test_runs STATIC ${PROJECT_SOURCE_DIR}/tests/support/test_runs.cpp)
-target_link_libraries(afsmc_test_runs PUBLIC afsmc::sim PRIVATE afsmc_build_flags)
-
 add_subdirectory(core)
 
 add_subdirectory(plant)

@@ -1,46 +1,38 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
-#include <utility>
 #include <variant>
 
-#include "afsmc/benchmarks/ball_beam_config.hpp"
-#include "afsmc/benchmarks/cart_pole_config.hpp"
-#include "afsmc/benchmarks/tora_config.hpp"
-#include "afsmc/remus/config.hpp"
+#include "afsmc/plants.hpp"
 #include "afsmc/schema/schema.hpp"
 #include "afsmc/sim/simulation_config.hpp"
 
 namespace afsmc {
 
-//! The plants a scenario can fly (`plant = "…"`).
-enum class PlantKind { remus100, ball_beam, cart_pole, tora };
-inline constexpr std::array kPlantKindValues{PlantKind::remus100, PlantKind::ball_beam,
-                                             PlantKind::cart_pole, PlantKind::tora};
-inline constexpr std::array<schema::Choice, 4> kPlantKindChoices{{
-    {"remus100", "the REMUS 100 AUV in depth and heading (Prestero 2001)"},
-    {"ball_beam", "the ball and beam, ball position by beam torque (Hauser et al. 1992)"},
-    {"cart_pole", "the cart-pole, cart position and upright pole by one force (Barto et al. 1983)"},
-    {"tora", "TORA, a platform's oscillation damped through a rotor (Bupp et al. 1998)"},
-}};
-inline constexpr schema::Choices<PlantKind> kPlantKinds{kPlantKindValues, kPlantKindChoices};
+//! A plant of the list afsmc::Plants, by its position in it (`plant = "…"`).
+enum class PlantId : std::size_t {};
 
-//! The plant's own part of a scenario: one alternative per PlantKind, in its order.
-using PlantConfig = std::variant<remus::RemusConfig, benchmarks::BallBeamConfig,
-                                 benchmarks::CartPoleConfig, benchmarks::ToraConfig>;
+//! The id of plant P (a type of afsmc::Plants).
+template <class P>
+inline constexpr PlantId plant_id = PlantId{Plants::index_of<P>};
 
-static_assert(kPlantKindValues.size() == std::variant_size_v<PlantConfig>,
-              "one PlantConfig alternative per PlantKind, in its order");
+inline constexpr std::array<PlantId, Plants::size> kPlantIds = [] {
+  std::array<PlantId, Plants::size> ids{};
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = PlantId{i};
+  return ids;
+}();
+inline constexpr schema::Choices<PlantId> kPlants{kPlantIds, Plants::choices};
+
+//! The plant's part of a scenario: one alternative per plant of afsmc::Plants, in its order.
+using PlantConfig = Plants::Config;
 
 //! The defaults of `plant`'s part of a scenario.
-[[nodiscard]] inline PlantConfig default_config(PlantKind plant) {
-  return [&]<std::size_t... I>(std::index_sequence<I...>) {
-    PlantConfig c;
-    ((static_cast<std::size_t>(plant) == I ? (void)c.emplace<I>() : (void)0), ...);
-    return c;
-  }
-  (std::make_index_sequence<std::variant_size_v<PlantConfig>>{});
+[[nodiscard]] inline PlantConfig default_config(PlantId plant) {
+  return Plants::visit(static_cast<std::size_t>(plant),
+                       [](auto p) { return PlantConfig(typename decltype(p)::Config{}); });
 }
 
 //! Everything one run needs, as a scenario file says it: plain values in the units their keys
@@ -48,13 +40,18 @@ static_assert(kPlantKindValues.size() == std::variant_size_v<PlantConfig>,
 struct Scenario {
   std::string name;         //!< e.g. "paper-nominal"; names the output folder
   std::string description;  //!< free text
-  PlantKind plant = PlantKind::remus100;
+  PlantId plant{};          //!< the first of afsmc::Plants unless the file says otherwise
   sim::SimulationConfig simulation;
   PlantConfig config;  //!< the alternative of `plant`
 
-  [[nodiscard]] remus::RemusConfig& remus() { return std::get<remus::RemusConfig>(config); }
-  [[nodiscard]] const remus::RemusConfig& remus() const {
-    return std::get<remus::RemusConfig>(config);
+  //! The configuration of plant P's part; std::bad_variant_access when `plant` is another.
+  template <class P>
+  [[nodiscard]] typename P::Config& config_of() {
+    return std::get<typename P::Config>(config);
+  }
+  template <class P>
+  [[nodiscard]] const typename P::Config& config_of() const {
+    return std::get<typename P::Config>(config);
   }
 
   bool operator==(const Scenario&) const = default;
@@ -63,7 +60,7 @@ struct Scenario {
 inline void describe(schema::Visitor& v, Scenario& s) {
   v.text("name", s.name, {"", {}, "the scenario's name (names the default output folder)"});
   v.text("description", s.description, {"", {}, "free text"});
-  schema::choice(v, "plant", s.plant, kPlantKinds, {"", {}, "the plant flown"});
+  schema::choice(v, "plant", s.plant, kPlants, {"", {}, "the plant flown"});
   const auto index = static_cast<std::size_t>(s.plant);
   if (s.config.index() != index)  // the reader changed the plant: its defaults
     s.config = default_config(s.plant);

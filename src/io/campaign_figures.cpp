@@ -49,9 +49,12 @@ const sim::ColumnInfo* column_of(const Campaign& campaign, std::string_view name
   return nullptr;
 }
 
-//! What moves the channels: the REMUS's fins, another plant's actuator.
+//! What moves the channels: fins (control surfaces: every actuator an angle, as the REMUS's), or
+//! another plant's actuator (a force, a torque).
 bool fins(const Campaign& campaign) {
-  return campaign.base().plant == PlantKind::remus100;
+  const auto& channels = campaign.channels();
+  return !channels.empty() && std::all_of(channels.begin(), channels.end(),
+                                          [](const auto& c) { return c.actuator_unit == "rad"; });
 }
 
 Shown shown(const Campaign& campaign, const CampaignMetric& metric) {

@@ -206,9 +206,12 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
         "column(\"psi\")))):(deg(column(\"delta_s\"))):(deg(column(\"delta_r\")))";
     limits = fmt::format("afsmc_fin_limit = {}  # the fins' amplitude limit [°]; NaN: none drawn\n",
                          limit_text(options.fin_limit_rad, true));
+    const auto said = [&](std::size_t c) {  // channel c's reference in words
+      return c < options.references.size() ? options.references[c] : std::string();
+    };
     overlays = {
-        {"depth", "depth z", options.depth_reference, "z [m]", 2, 3, true, false},
-        {"heading", "heading ψ", options.heading_reference, "ψ [°]", 4, 5, false, false},
+        {"depth", "depth z", said(0), "z [m]", 2, 3, true, false},
+        {"heading", "heading ψ", said(1), "ψ [°]", 4, 5, false, false},
         {"stern_planes", "stern planes", "", "δ_s [°]", 6, 0, false, true},
         {"rudders", "rudders", "", "δ_r [°]", 7, 0, false, true},
     };

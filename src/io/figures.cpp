@@ -395,6 +395,11 @@ std::string plot_command(const std::vector<std::string>& elements, std::string_v
   return fmt::format("{} {}", verb, fmt::join(elements, ", \\\n     "));
 }
 
+//! Channel c's reference in words, empty when unsaid.
+std::string_view reference_of(const FigureOptions& o, std::size_t c) {
+  return c < o.references.size() ? std::string_view(o.references[c]) : std::string_view();
+}
+
 std::string reference_suffix(std::string_view reference) {
   return reference.empty() ? std::string() : fmt::format(", reference {}", reference);
 }
@@ -610,10 +615,10 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
     bool fin = false;
   };
   std::vector<Panel> candidates{
-      {"depth z [m]" + reference_suffix(o.depth_reference),
+      {"depth z [m]" + reference_suffix(reference_of(o, 0)),
        "set yrange [*:*] reverse\n",
        {{"z", kMeasured, "z"}, {"z_ref", kReference, "z_d"}}},
-      {"heading ψ [°]" + reference_suffix(o.heading_reference),
+      {"heading ψ [°]" + reference_suffix(reference_of(o, 1)),
        "",
        {{"psi", kMeasured, "ψ"}, {"psi_ref", kReference, "ψ_d"}}},
       {"stern planes δ_s [°]", "", {{"delta_s", "with lines ls 1 lw 1", "δ_s"}}, true},
@@ -784,30 +789,18 @@ std::string describe_reference(const ReferenceConfig& r, const ReferenceUnits& u
   return {};
 }
 
-std::vector<std::pair<ReferenceConfig, ReferenceUnits>> scenario_references(
-    const Scenario& scenario) {
-  if (scenario.plant == PlantKind::remus100) {
-    const remus::RemusConfig& c = scenario.remus();
-    return {{c.depth.reference, remus::kDepthUnits}, {c.heading.reference, remus::kHeadingUnits}};
-  }
-  return std::visit(
-      [](const auto& plant) {
-        std::vector<std::pair<ReferenceConfig, ReferenceUnits>> r;
-        if constexpr (requires { channel_references(plant); }) r = channel_references(plant);
-        return r;
-      },
-      scenario.config);
+ChannelReferences scenario_references(const Scenario& scenario) {
+  return Plants::visit(scenario.config.index(), [&](auto plant) {
+    using P = decltype(plant);
+    return P::references(std::get<typename P::Config>(scenario.config));
+  });
 }
 
 FigureOptions figure_options(const Scenario& scenario) {
   FigureOptions o;
   o.title = scenario.name;
-  if (scenario.plant == PlantKind::remus100) {
-    const remus::RemusConfig& c = scenario.remus();
-    o.fin_limit_rad = deg2rad(c.vehicle.fin_limit_deg);
-    o.depth_reference = describe_reference(c.depth.reference, remus::kDepthUnits);
-    o.heading_reference = describe_reference(c.heading.reference, remus::kHeadingUnits);
-  }
+  for (const auto& [reference, units] : scenario_references(scenario))
+    o.references.push_back(describe_reference(reference, units));
   return o;
 }
 
@@ -815,15 +808,13 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
   FigureOptions o = figure_options(scenario);
   if (!run.column_info().empty()) {
     o.columns.assign(run.column_info().begin(), run.column_info().end());
-    const auto references = scenario_references(scenario);
     std::vector<std::string> suffixes;  // of the law columns s_SUFFIX, one per channel in order
     for (const std::string& name : run.columns())
       if (name.starts_with("s_")) suffixes.push_back(name.substr(2));
     for (std::size_t c = 0; c < run.channel_count(); ++c) {
       FigureOptions::Channel ch;
       ch.spec = run.channel(c);
-      if (c < references.size())
-        ch.reference = describe_reference(references[c].first, references[c].second);
+      if (c < o.references.size()) ch.reference = o.references[c];
       if (c < suffixes.size()) ch.suffix = suffixes[c];
       if (run.sliding(c)) {
         ch.band = run.sliding_spec(c).band;
@@ -832,6 +823,8 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
       o.channels.push_back(std::move(ch));
     }
   }
+  if (o.channels.empty() && run.channel_count() > 0)  // the REMUS's figures: its fins' limit
+    o.fin_limit_rad = run.channel(0).actuator_limit;
   for (std::size_t c = 0; c < run.channel_count() && c < 2 && o.channels.empty(); ++c)
     if (run.sliding(c)) (c == 0 ? o.band_pitch : o.band_yaw) = run.sliding_spec(c).band;
   const std::vector<sim::SpectrumResult> spectra = writable_spectra(run);
@@ -866,12 +859,12 @@ std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns
   std::vector<std::optional<FigureScript>> figures;
   figures.push_back(
       time_figure(plan, "depth", "depth and its reference (paper Figs. 3, 7)",
-                  heading_text(o, "depth z" + reference_suffix(o.depth_reference)),
+                  heading_text(o, "depth z" + reference_suffix(reference_of(o, 0))),
                   "depth z [m] (positive down)", "set yrange [*:*] reverse\n",
                   {{"z", kMeasured, "depth z"}, {"z_ref", kReference, "reference z_d"}}));
   figures.push_back(time_figure(
       plan, "heading", "heading and its reference (paper Figs. 4, 8), unwrapped at ±180°",
-      heading_text(o, "heading ψ" + reference_suffix(o.heading_reference)), "heading ψ [°]", "",
+      heading_text(o, "heading ψ" + reference_suffix(reference_of(o, 1))), "heading ψ [°]", "",
       {{"psi", kMeasured, "heading ψ"}, {"psi_ref", kReference, "reference ψ_d"}}));
   for (const Fin& f : remus_fins())
     figures.push_back(fin_figure(plan, f, o));

@@ -146,7 +146,7 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
   std::string out = "{\n";
   JsonMembers top(out, 2);
   top.text("scenario", s.name);
-  top.text("plant", kPlantKinds.name(s.plant));
+  top.text("plant", kPlants.name(s.plant));
   top.text("status", sim::to_string(status.code));
   top.text("status_reason", status.reason);
   top.number("end_time_s", status.t);

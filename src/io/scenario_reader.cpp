@@ -323,8 +323,8 @@ class TableNames final : public schema::Visitor {
 };
 
 //! The first plant other than `plant` with a top-level table `name`, or nullopt.
-std::optional<PlantKind> plant_with_table(std::string_view name, PlantKind plant) {
-  for (const PlantKind other : kPlantKindValues) {
+std::optional<PlantId> plant_with_table(std::string_view name, PlantId plant) {
+  for (const PlantId other : kPlantIds) {
     if (other == plant) continue;
     PlantConfig config = default_config(other);
     TableNames tables;
@@ -533,7 +533,7 @@ class TomlReader final : public schema::Visitor {
   //! Every key of the table that no declaration asked for is an error: one that exists only under
   //! another condition says so, the others get a did-you-mean.
   //! At the top level, `plant` is the scenario's: a table of another plant's says so.
-  void finish(std::optional<PlantKind> plant = std::nullopt) const {
+  void finish(std::optional<PlantId> plant = std::nullopt) const {
     for (auto&& [k, v] : table_) {
       const std::string_view name = k.str();
       if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
@@ -548,7 +548,7 @@ class TomlReader final : public schema::Visitor {
           fail_at(at, full(name),
                   fmt::format("unknown key: a table of plant = \"{}\", and this scenario's plant "
                               "is \"{}\"",
-                              kPlantKinds.name(*owner), kPlantKinds.name(*plant)));
+                              kPlants.name(*owner), kPlants.name(*plant)));
       std::vector<std::string_view> names(known_.begin(), known_.end());
       for (const auto& c : conditional_)
         names.push_back(c.first);

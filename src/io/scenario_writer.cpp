@@ -280,7 +280,7 @@ std::string to_toml(const Scenario& scenario) {
   return out;
 }
 
-std::string schema_toml(PlantKind plant) {
+std::string schema_toml(PlantId plant) {
   Scenario s;
   s.plant = plant;
   TomlTable root;
@@ -295,7 +295,7 @@ std::string schema_toml(PlantKind plant) {
   return out;
 }
 
-std::string schema_markdown(PlantKind plant) {
+std::string schema_markdown(PlantId plant) {
   Scenario s;
   s.plant = plant;
   std::vector<Section> sections{{"", "top level", {}}};

@@ -52,6 +52,10 @@ add_test(NAME cli.compare_no_controllers
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml --controllers , --no-figures
                  --out ${CMAKE_CURRENT_BINARY_DIR}/compare_none)
 # trim is the REMUS's: another plant's scenario gets a message naming its plant key.
+# The registry's plants, one name per line in its order (what scripts loop over).
+add_test(NAME cli.list_plants
+         COMMAND bash -c "test \"$($0 schema --list-plants | tr '\\n' ' ')\" = 'remus100 ball_beam cart_pole tora '"
+                 $<TARGET_FILE:afsmc>)
 add_test(NAME cli.trim_other_plant
          COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": afsmc trim solves the REMUS 100" $<TARGET_FILE:afsmc> trim
                  ${PROJECT_SOURCE_DIR}/scenarios/ball-beam.toml)

@@ -4,4 +4,4 @@ afsmc_add_test(core_tests
           chain_surface_test.cpp)
 afsmc_add_test(fuzzylite_oracle_test SOURCES fuzzylite_oracle_test.cpp LIBS fuzzylite)
 afsmc_add_test(no_alloc_test SOURCES no_alloc_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
-               LIBS afsmc_test_runs)
+               LIBS afsmc::runs)

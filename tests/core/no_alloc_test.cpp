@@ -10,11 +10,11 @@
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
+#include "afsmc/make_run.hpp"
 #include "afsmc/plant/reduced_pitch_model.hpp"
 #include "afsmc/remus/sensor_noise.hpp"
 #include "afsmc/surface/remus_surfaces.hpp"
 #include "allocation_counter.hpp"
-#include "test_runs.hpp"
 
 namespace {
 
@@ -81,7 +81,7 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
        {std::pair{"pid", "integral_smc"}, {"integral_smc", "pid"}, {"afsmc", "smc"}}) {
     afsmc::Scenario s;
     s.simulation.duration_s = 20.0;
-    auto& r = s.remus();
+    auto& r = s.config_of<afsmc::remus::Remus100Plant>();
     r.vehicle.fin_coefficient_factor = 2.0;
     r.current.model = afsmc::remus::CurrentModel::gauss_markov;
     r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
@@ -92,7 +92,7 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
     r.heading.laws.controller = heading;
     r.depth.outer_loop("pid")->outer_integral_gain = 0.05;
     r.depth.laws.get<afsmc::PidLaw>().ti_s = 5.0;
-    const auto sim = afsmc::test::make_run(s);
+    const auto sim = afsmc::make_run(s);
     int steps = 0;
     const long n = allocations_during([&] {
       while (steps < 1000 && sim->step())
@@ -103,11 +103,11 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
   }
 }
 
-// ~1000 control periods of each under-actuated benchmark (its nonlinear chain surface on nested
-// duals, the AFSMC and the SMC, the plant's derivative), constructed before counting.
-TEST(NoAllocation, BenchmarkStepsOnTheirChainSurfaces) {
-  for (const afsmc::PlantKind plant :
-       {afsmc::PlantKind::ball_beam, afsmc::PlantKind::cart_pole, afsmc::PlantKind::tora})
+// ~1000 control periods of every plant of the registry (afsmc::Plants) with the AFSMC and with the
+// SMC on every channel (the benchmarks on their nonlinear chain surfaces, nested duals), its
+// defaults otherwise, constructed before counting.
+TEST(NoAllocation, EveryPlantStepsWithEachSlidingLaw) {
+  for (const afsmc::PlantId plant : afsmc::kPlantIds)
     for (const char* law : {"afsmc", "smc"}) {
       afsmc::Scenario s;
       s.plant = plant;
@@ -115,16 +115,21 @@ TEST(NoAllocation, BenchmarkStepsOnTheirChainSurfaces) {
       std::visit(
           [&](auto& c) {
             if constexpr (requires { chain_channel(c); }) chain_channel(c).laws.controller = law;
+            if constexpr (requires {
+                            c.depth.laws;
+                            c.heading.laws;
+                          })
+              c.depth.laws.controller = c.heading.laws.controller = law;
           },
           s.config);
-      const auto sim = afsmc::test::make_run(s);
+      const auto sim = afsmc::make_run(s);
       int steps = 0;
       const long n = allocations_during([&] {
         while (steps < 1000 && sim->step())
           ++steps;
       });
-      EXPECT_EQ(steps, 1000) << afsmc::kPlantKinds.name(plant) << "/" << law;
-      EXPECT_EQ(n, 0) << afsmc::kPlantKinds.name(plant) << "/" << law;
+      EXPECT_EQ(steps, 1000) << afsmc::kPlants.name(plant) << "/" << law;
+      EXPECT_EQ(n, 0) << afsmc::kPlants.name(plant) << "/" << law;
     }
 }
 

@@ -76,8 +76,8 @@ TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
   for (const char* name : {"robust-nominal", "robust-disturbed"}) {
     const afsmc::Scenario s = afsmc::io::load_scenario(
         fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (std::string(name) + ".toml"), {});
-    const auto& depth = s.remus().depth.laws;
-    const auto& heading = s.remus().heading.laws;
+    const auto& depth = s.config_of<afsmc::remus::Remus100Plant>().depth.laws;
+    const auto& heading = s.config_of<afsmc::remus::Remus100Plant>().heading.laws;
     EXPECT_EQ(depth.get<afsmc::SmcLaw>().boundary_layer,
               depth.get<afsmc::AfsmcLaw>().boundary_layer);
     EXPECT_EQ(heading.get<afsmc::SmcLaw>().boundary_layer,

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "afsmc/make_run.hpp"
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "gnuplot_script.hpp"
@@ -134,8 +135,7 @@ FigureOptions options(std::string title = "unit test") {
   FigureOptions o;
   o.title = std::move(title);
   o.fin_limit_rad = kLimit;
-  o.depth_reference = "10 m";
-  o.heading_reference = "190°";
+  o.references = {"10 m", "190°"};
   return o;
 }
 
@@ -339,11 +339,13 @@ TEST(FigureScripts, LegendsAndTitlesAreWordsAndSymbolsNotColumnNames) {
 TEST(FigureScripts, TitlesCarryTheReferenceOfTheScenarioFlown) {
   const auto read = afsmc::io::read_scenario(
       "", "(test)", {"name=dive", "depth.reference_m=25", "heading.reference_deg=-45"});
-  const FigureOptions o = afsmc::io::figure_options(read.scenario);
+  const FigureOptions o = afsmc::io::figure_options(read.scenario, *afsmc::make_run(read.scenario));
   EXPECT_EQ(o.title, "dive");
-  EXPECT_EQ(o.depth_reference, "25 m");
-  EXPECT_EQ(o.heading_reference, "-45°");
-  EXPECT_NEAR(o.fin_limit_rad, read.scenario.remus().vehicle.fin_limit_deg * kPi / 180, 1e-12);
+  EXPECT_EQ(o.references, (std::vector<std::string>{"25 m", "-45°"}));
+  EXPECT_NEAR(
+      o.fin_limit_rad,
+      read.scenario.config_of<afsmc::remus::Remus100Plant>().vehicle.fin_limit_deg * kPi / 180,
+      1e-12);
   const auto scripts = figure_scripts(all_columns(), o);
   EXPECT_TRUE(contains(text_of(scripts, "depth"), "set title 'dive: depth z, reference 25 m'"));
   EXPECT_TRUE(contains(text_of(scripts, "heading"), "reference -45°"));
@@ -416,7 +418,7 @@ TEST(Overlays, OnePanelPerControllerEachWithTheReferenceAndTheSameAxes) {
     entries.push_back(e);
   }
   FigureOptions o = options();
-  o.depth_reference = "25 m";
+  o.references[0] = "25 m";
   const auto scripts = afsmc::io::overlay_scripts(dir / "figures", "cmp", entries, o);
   EXPECT_EQ(figure_names(scripts),
             (std::vector<std::string>{"depth", "heading", "stern_planes", "rudders"}));

@@ -33,17 +33,37 @@ TEST(Schema, DocsKeyReferenceIsTheProgramsOwn) {
       << "docs/scenarios.md's key reference has drifted: bash scripts/update-key-reference.sh";
 }
 
+// The registry: each plant's id, choice, default configuration and `plant = "NAME"` agree, and a
+// scenario naming it reads back as that plant with its own defaults.
+TEST(Schema, EveryPlantOfTheRegistryReadsAsItself) {
+  ASSERT_EQ(afsmc::kPlantIds.size(), afsmc::Plants::size);
+  for (const afsmc::PlantId id : afsmc::kPlantIds) {
+    const auto i = static_cast<std::size_t>(id);
+    const std::string name(afsmc::kPlants.name(id));
+    afsmc::Plants::visit(i, [&](auto plant) {
+      using P = decltype(plant);
+      EXPECT_EQ(name, P::name);
+      EXPECT_EQ(afsmc::plant_id<P>, id);
+      EXPECT_TRUE(std::holds_alternative<typename P::Config>(afsmc::default_config(id))) << name;
+    });
+    const Scenario s = afsmc::io::parse_scenario("plant = \"" + name + "\"\n", "plant.toml");
+    EXPECT_EQ(s.plant, id) << name;
+    EXPECT_EQ(s.config, afsmc::default_config(id)) << name;
+  }
+  EXPECT_EQ(Scenario{}.plant, afsmc::kPlantIds.front());
+}
+
 TEST(Schema, PlantsKeyReferencesAreTheProgramsOwn) {
   const std::string doc = read(fs::path(AFSMC_SOURCE_DIR) / "docs/plants.md");
-  for (std::size_t i = 1; i < afsmc::kPlantKindValues.size(); ++i) {
-    const std::string plant(afsmc::kPlantKindChoices[i].name);
+  for (std::size_t i = 1; i < afsmc::kPlantIds.size(); ++i) {  // the first: docs/scenarios.md
+    const std::string plant(afsmc::kPlants.name(afsmc::kPlantIds[i]));
     const std::string begin = "<!-- key-reference:" + plant + ":begin -->\n",
                       end = "<!-- key-reference:" + plant + ":end -->";
     const auto a = doc.find(begin), b = doc.find(end);
     ASSERT_NE(a, std::string::npos) << plant;
     ASSERT_NE(b, std::string::npos) << plant;
     EXPECT_EQ(doc.substr(a + begin.size(), b - a - begin.size()),
-              afsmc::io::schema_markdown(afsmc::kPlantKindValues[i]))
+              afsmc::io::schema_markdown(afsmc::kPlantIds[i]))
         << "docs/plants.md's key reference of " << plant
         << " has drifted: bash scripts/update-key-reference.sh";
   }
@@ -155,7 +175,7 @@ start_s = 5
 final_deg = -30
 )",
                                                "refs.toml");
-  const auto& r = s.remus();
+  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
   EXPECT_EQ(r.depth.reference.kind, afsmc::ReferenceKind::schedule);
   ASSERT_EQ(r.depth.reference.points.size(), 2U);
   EXPECT_EQ(r.depth.reference.points[1].second, 25.0);

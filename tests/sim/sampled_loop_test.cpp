@@ -7,9 +7,9 @@
 
 #include <cmath>
 
+#include "afsmc/make_run.hpp"
 #include "afsmc/remus/assemble.hpp"
 #include "remus_scenarios.hpp"
-#include "test_runs.hpp"
 
 namespace {
 
@@ -203,7 +203,7 @@ bool same_trajectory(const afsmc::Trajectory& a, const afsmc::Trajectory& b) {
 }
 
 TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
-  auto a = afsmc::test::make_run(short_disturbed()), b = afsmc::test::make_run(short_disturbed());
+  auto a = afsmc::make_run(short_disturbed()), b = afsmc::make_run(short_disturbed());
   (void)a->record();
   a->run();
   (void)b->record();
@@ -211,7 +211,7 @@ TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
   EXPECT_TRUE(same_trajectory(a->trajectory(), b->trajectory()));
   Scenario other = short_disturbed();
   other.simulation.seed = 2;
-  auto c = afsmc::test::make_run(other);
+  auto c = afsmc::make_run(other);
   (void)c->record();
   c->run();
   EXPECT_FALSE(same_trajectory(a->trajectory(), c->trajectory()));  // the current differs
@@ -220,7 +220,7 @@ TEST(RemusLoop, SameScenarioAndSeedGiveIdenticalRuns) {
 TEST(RemusLoop, LogsEveryLogPeriodFromZeroToTheEnd) {
   Scenario s = short_disturbed();
   s.simulation.log_period_s = 0.5;
-  auto sim = afsmc::test::make_run(s);
+  auto sim = afsmc::make_run(s);
   (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::finished);
@@ -241,9 +241,9 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   s.simulation.duration_s = 2.0;
   s.simulation.control_period_s = 0.05;
   s.simulation.log_period_s = 0.05;
-  s.remus().depth.laws.controller = "fixed";
-  s.remus().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 3.0;
-  auto sim = afsmc::test::make_run(s);
+  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
+  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 3.0;
+  auto sim = afsmc::make_run(s);
   (void)sim->record();
   sim->run();
   const auto ds = sim->trajectory().column("delta_s");
@@ -260,13 +260,15 @@ TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {
   // RK4 accuracy (the command sequence itself is the same to first order).
   Scenario coarse;
   coarse.simulation.duration_s = 20.0;
-  coarse.remus().depth.laws.controller = "fixed";
-  coarse.remus().heading.laws.controller = "fixed";
-  coarse.remus().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 2.0;
+  coarse.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
+  coarse.config_of<afsmc::remus::Remus100Plant>().heading.laws.controller = "fixed";
+  coarse.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg =
+      2.0;
   Scenario fine = coarse;
   fine.simulation.step_s = 0.0025;
-  auto a = afsmc::remus::make_loop(coarse.remus(), coarse.simulation);
-  auto b = afsmc::remus::make_loop(fine.remus(), fine.simulation);
+  auto a =
+      afsmc::remus::make_loop(coarse.config_of<afsmc::remus::Remus100Plant>(), coarse.simulation);
+  auto b = afsmc::remus::make_loop(fine.config_of<afsmc::remus::Remus100Plant>(), fine.simulation);
   (void)a.record();
   a.run();
   (void)b.record();
@@ -277,12 +279,12 @@ TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {
 TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   Scenario s;
   s.simulation.duration_s = 200.0;
-  auto& r = s.remus();
+  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
   r.depth.laws.controller = "fixed";
   r.heading.laws.controller = "fixed";
   r.depth.laws.get<afsmc::FixedLaw>().deflection_deg = 13.0;
   r.vehicle.coefficients = {{"Mqq", 0.0}, {"Muq", 20.0}};  // pitch damping made an amplifier
-  auto sim = afsmc::test::make_run(s);
+  auto sim = afsmc::make_run(s);
   (void)sim->record();
   sim->run();
   EXPECT_EQ(sim->status().code, RunStatus::Code::diverged);
@@ -294,7 +296,7 @@ TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
 
 std::string rejected_key(const Scenario& s) {
   try {
-    (void)afsmc::test::make_run(s);
+    (void)afsmc::make_run(s);
   } catch (const afsmc::ParameterError& e) {
     return e.parameter();
   }
@@ -303,24 +305,25 @@ std::string rejected_key(const Scenario& s) {
 
 TEST(RemusLoop, RejectsWhatTheCoreRejectsNamingTheScenarioKey) {
   Scenario s;
-  s.remus().depth.laws.get<afsmc::AfsmcLaw>().alpha1 = -1.0;
+  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::AfsmcLaw>().alpha1 = -1.0;
   EXPECT_EQ(rejected_key(s), "depth.afsmc.alpha1");
   Scenario t;
-  t.remus().vehicle.coefficients = {{"Zuud", 1.0}};
+  t.config_of<afsmc::remus::Remus100Plant>().vehicle.coefficients = {{"Zuud", 1.0}};
   EXPECT_EQ(rejected_key(t), "vehicle.coefficients.Zuud");
   Scenario u;
-  u.remus().depth.surface_u0_mps = 0.0;
+  u.config_of<afsmc::remus::Remus100Plant>().depth.surface_u0_mps = 0.0;
   EXPECT_EQ(rejected_key(u), "depth.surface_u0_mps");
   Scenario v;
-  v.remus().heading.laws.get<afsmc::PidLaw>().td_s = -1.0;
-  v.remus().heading.laws.controller = "pid";
+  v.config_of<afsmc::remus::Remus100Plant>().heading.laws.get<afsmc::PidLaw>().td_s = -1.0;
+  v.config_of<afsmc::remus::Remus100Plant>().heading.laws.controller = "pid";
   EXPECT_EQ(rejected_key(v), "heading.pid.td_s");
   Scenario w;
-  w.remus().vehicle.fin_rate_limit_deg_s = -1.0;
+  w.config_of<afsmc::remus::Remus100Plant>().vehicle.fin_rate_limit_deg_s = -1.0;
   EXPECT_EQ(rejected_key(w), "vehicle.fin_rate_limit_deg_s");
   Scenario x;
-  x.remus().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 20.0;
-  x.remus().depth.laws.controller = "fixed";
+  x.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg =
+      20.0;
+  x.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
   EXPECT_EQ(rejected_key(x), "depth.fixed.deflection_deg");
   Scenario y;
   y.simulation.log_period_s = 0.015;
@@ -329,30 +332,31 @@ TEST(RemusLoop, RejectsWhatTheCoreRejectsNamingTheScenarioKey) {
 
 TEST(RemusLoop, AnUnknownNameIsAnErrorInTheCppApiToo) {
   Scenario s;
-  s.remus().depth.laws.controller = "afsmx";
+  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "afsmx";
   try {
-    (void)afsmc::test::make_run(s);
+    (void)afsmc::make_run(s);
     FAIL() << "a misspelt controller flew";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "depth.controller");
     EXPECT_NE(std::string(e.what()).find("did you mean \"afsmc\""), std::string::npos) << e.what();
   }
   Scenario t;
-  t.remus().current.model = static_cast<afsmc::remus::CurrentModel>(7);  // not an enumerator
+  t.config_of<afsmc::remus::Remus100Plant>().current.model =
+      static_cast<afsmc::remus::CurrentModel>(7);  // not an enumerator
   EXPECT_EQ(rejected_key(t), "current.model");
 }
 
 TEST(RemusLoop, DepthIntegralRemovesTheSteadyError) {
   Scenario paper;
-  auto& p = paper.remus();
+  auto& p = paper.config_of<afsmc::remus::Remus100Plant>();
   p.vehicle.phi0_deg = 5.0;
   for (auto* laws : {&p.depth.laws, &p.heading.laws}) {
     laws->get<afsmc::AfsmcLaw>().boundary_layer = 0.05;
     laws->get<afsmc::AfsmcLaw>().freeze_on_saturation = true;
   }
   Scenario integral = paper;
-  integral.remus().depth.integral_gain = 0.02;
-  auto a = afsmc::test::make_run(paper), b = afsmc::test::make_run(integral);
+  integral.config_of<afsmc::remus::Remus100Plant>().depth.integral_gain = 0.02;
+  auto a = afsmc::make_run(paper), b = afsmc::make_run(integral);
   (void)a->record();
   a->run();
   (void)b->record();

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "afsmc/make_run.hpp"
 #include "afsmc/remus/assemble.hpp"
 #include "remus_scenarios.hpp"
-#include "test_runs.hpp"
 
 namespace {
 
@@ -76,7 +76,7 @@ TEST(SensorNoise, RejectsNegativeOrNanDeviations) {
 Scenario disturbed_with(const char* depth, const char* heading) {
   Scenario s = afsmc::test::disturbed(30.0);
   s.simulation.log_period_s = s.simulation.control_period_s;
-  auto& r = s.remus();
+  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
   r.current.direction_random = true;
   r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
   r.depth.laws.controller = depth;
@@ -85,7 +85,7 @@ Scenario disturbed_with(const char* depth, const char* heading) {
 }
 
 Scenario noisy(Scenario s) {
-  s.remus().sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
+  s.config_of<afsmc::remus::Remus100Plant>().sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
   return s;
 }
 
@@ -98,9 +98,9 @@ using RunPtr = std::unique_ptr<afsmc::sim::Run>;
 
 TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
   for (const auto& [depth, heading] : {std::pair{"pid", "integral_smc"}, {"afsmc", "pid"}}) {
-    const RunPtr clean = afsmc::test::make_run(disturbed_with(depth, heading)),
-                 a = afsmc::test::make_run(noisy(disturbed_with(depth, heading))),
-                 b = afsmc::test::make_run(noisy(disturbed_with(depth, heading)));
+    const RunPtr clean = afsmc::make_run(disturbed_with(depth, heading)),
+                 a = afsmc::make_run(noisy(disturbed_with(depth, heading))),
+                 b = afsmc::make_run(noisy(disturbed_with(depth, heading)));
     (void)clean->record();
     clean->run();
     (void)a->record();
@@ -117,7 +117,7 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
       EXPECT_EQ(column(*a, name), column(*clean, name)) << name;
     Scenario other = noisy(disturbed_with(depth, heading));
     other.simulation.seed = 2;
-    const RunPtr c = afsmc::test::make_run(other);
+    const RunPtr c = afsmc::make_run(other);
     (void)c->record();
     c->run();
     EXPECT_NE(column(*a, "delta_s_cmd"), column(*c, "delta_s_cmd"));
@@ -128,7 +128,7 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
 // over each control period (log period = Ts), equals the simulator's.
 TEST(RemusNoise, MetricsAndLogUseTheTrueState) {
   const Scenario s = noisy(disturbed_with("pid", "pid"));
-  auto sim = afsmc::remus::make_loop(s.remus(), s.simulation);
+  auto sim = afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation);
   (void)sim.record();
   sim.run();
   const auto z = sim.trajectory().column("z");

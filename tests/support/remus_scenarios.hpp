@@ -9,7 +9,7 @@ namespace afsmc::test {
 [[nodiscard]] inline Scenario disturbed(double duration_s) {
   Scenario s;
   s.simulation.duration_s = duration_s;
-  auto& r = s.remus();
+  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
   r.vehicle.phi0_deg = 5.0;
   r.vehicle.fin_coefficient_factor = 2.0;
   r.current.model = remus::CurrentModel::gauss_markov;

@@ -12,8 +12,8 @@
 #include "afsmc/sim/simulation_config.hpp"
 
 // The TORA's run, apart from its keys (tora_config.hpp): this header instantiates the
-// whole loop, so that only what flies a scenario (afsmc/make_run.hpp) pays for it, not every
-// reader of a Scenario.
+// whole loop, so that only what flies a scenario (src/runs/, afsmc/make_run.hpp) pays for it, not
+// every reader of a Scenario.
 
 namespace afsmc::benchmarks {
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,7 @@
 #include "afsmc/remus/config.hpp"
 #include "afsmc/remus/vehicle.hpp"
 #include "afsmc/sim/loop_timing.hpp"
+#include "afsmc/sim/run.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
 
 //! Assembling a REMUS run from its configuration: the edge where scenario values (degrees, key
@@ -172,6 +174,16 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
   const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
   return {make_vehicle(c, static_cast<std::uint64_t>(s.seed)), make_autopilot(c), references(c),
           timing};
+}
+
+//! The run: the loop, judged by the [acceptance] table. Throws ParameterError naming the key at
+//! fault.
+[[nodiscard]] inline std::unique_ptr<sim::Run> make_run(const RemusConfig& c,
+                                                        const sim::SimulationConfig& s) {
+  const AcceptanceConfig& a = c.acceptance;
+  return std::make_unique<sim::LoopRun<Vehicle, Autopilot>>(
+      make_loop(c, s),
+      sim::AcceptanceSpec{{a.depth_tolerance_m, a.heading_tolerance_deg}, a.settle_s, {}});
 }
 
 }  // namespace afsmc::remus

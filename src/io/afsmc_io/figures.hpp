@@ -32,9 +32,10 @@ struct FigureOptions {
   std::string title;  //!< heads every figure, e.g. the scenario's name
   //! The fins' amplitude limit [rad]: drawn at ±limit on the fin figures (+inf or NaN: none).
   double fin_limit_rad = std::numeric_limits<double>::infinity();
-  std::string depth_reference;    //!< e.g. "10 m", "step 10 → 25 m at t = 20 s"; empty: unsaid
-  std::string heading_reference;  //!< e.g. "30°"
-  double zoom_s = 5.0;            //!< length of the fin figures' zoomed window [s]
+  //! Each channel's reference in words, in the run's order, e.g. "10 m", "step 10 → 25 m at
+  //! t = 20 s", "30°"; an empty or missing one is unsaid.
+  std::vector<std::string> references;
+  double zoom_s = 5.0;  //!< length of the fin figures' zoomed window [s]
   //! The band Φ of each channel's sliding diagnostics [unit of s] (sim::SlidingSpec), drawn as
   //! ½Φ² on the Lyapunov figure; NaN: not drawn.
   double band_pitch = std::numeric_limits<double>::quiet_NaN();
@@ -61,13 +62,13 @@ struct FigureOptions {
 };
 
 //! The references of a scenario's channels, in the order of its run's channels, with the units
-//! their keys are in (the REMUS: depth in m, heading in degrees).
-[[nodiscard]] std::vector<std::pair<ReferenceConfig, ReferenceUnits>> scenario_references(
-    const Scenario& scenario);
+//! their keys are in (its plant's references(), e.g. the REMUS: depth in m, heading in degrees).
+[[nodiscard]] ChannelReferences scenario_references(const Scenario& scenario);
 
-//! The options of a run of `scenario`: its name, its fin limit and its two references, in words.
+//! The options of a run of `scenario`: its name and its channels' references, in words.
 [[nodiscard]] FigureOptions figure_options(const Scenario& scenario);
-//! The same with the sliding bands and the actuator spectra of the assembled `run` of it.
+//! The same with the actuators' limits, the sliding bands and the actuator spectra of the
+//! assembled `run` of it.
 [[nodiscard]] FigureOptions figure_options(const Scenario& scenario, const sim::Run& run);
 
 //! A reference as a title states it, in the channel's units: "10 m", "step 0 → 30° at t = 20 s",

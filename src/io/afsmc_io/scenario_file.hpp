@@ -109,7 +109,7 @@ struct ReadScenario {
 //! Every key of a scenario of `plant`: section, key, type, unit, default, accepted values, doc —
 //! as Markdown (the key reference of docs/scenarios.md for the REMUS, of docs/plants.md for the
 //! others) or as an annotated TOML file.
-[[nodiscard]] std::string schema_markdown(PlantKind plant = PlantKind::remus100);
-[[nodiscard]] std::string schema_toml(PlantKind plant = PlantKind::remus100);
+[[nodiscard]] std::string schema_markdown(PlantId plant = PlantId{});
+[[nodiscard]] std::string schema_toml(PlantId plant = PlantId{});
 
 }  // namespace afsmc::io
