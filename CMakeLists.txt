@@ -52,11 +52,15 @@ if(AFSMC_SANITIZE)
   target_link_options(afsmc_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
-# afsmc::core — header-first control, plant and disturbance library; depends on Eigen only.
+# afsmc::core — header-first control, plant and disturbance library; depends on Eigen only. Its
+# headers: include/afsmc/ (the generic floors and the registry), plants/NAME/ (each plant:
+# "plants/NAME/...", installed under include/afsmc/plants/).
 add_library(afsmc_core INTERFACE)
 add_library(afsmc::core ALIAS afsmc_core)
-target_include_directories(afsmc_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-                                                $<INSTALL_INTERFACE:include>)
+target_include_directories(
+  afsmc_core INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                       $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>
+                       $<INSTALL_INTERFACE:include/afsmc>)
 target_link_libraries(afsmc_core INTERFACE Eigen3::Eigen)
 target_compile_features(afsmc_core INTERFACE cxx_std_20)
 set_target_properties(afsmc_core PROPERTIES EXPORT_NAME core)
@@ -94,6 +98,8 @@ include(CMakePackageConfigHelpers)
 # headers: a program of its own (its own laws, its own plant) builds on all of them
 # (examples/02_custom_law.cpp, tests/install_consumer).
 install(DIRECTORY include/afsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY plants/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afsmc/plants
+        FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY src/io/afsmc_io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY app/afsmc_cli DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS afsmc_core afsmc_sim afsmc_runs afsmc_io afsmc_cli EXPORT afsmcTargets)

@@ -28,8 +28,6 @@
 #include <string>
 #include <vector>
 
-#include "afsmc/plant/trim.hpp"
-#include "afsmc/remus/assemble.hpp"
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
@@ -41,6 +39,8 @@
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
 #include "campaign_command.hpp"
+#include "plants/remus100/assemble.hpp"
+#include "plants/remus100/trim.hpp"
 #include "print_error.hpp"
 #include "process_group.hpp"
 #include "stop_signals.hpp"
@@ -259,25 +259,25 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
 }
 
 void print_trim(const io::ReadScenario& read) {
-  const auto* remus = std::get_if<remus::RemusConfig>(&read.scenario.config);
+  const auto* remus = std::get_if<plants::remus100::RemusConfig>(&read.scenario.config);
   if (remus == nullptr)
     throw read.sources.error(
         "plant", fmt::format("is \"{}\": afsmc trim solves the REMUS 100's straight-and-level "
                              "trim; this plant has none to solve (its equilibrium is its "
                              "reference): fly it with afsmc run",
                              kPlants.name(read.scenario.plant)));
-  const remus::RemusConfig& c = *remus;
-  std::unique_ptr<remus::Remus100> plant;
+  const plants::remus100::RemusConfig& c = *remus;
+  std::unique_ptr<plants::remus100::Remus100> plant;
   try {
-    plant = std::make_unique<remus::Remus100>(remus::coefficients(c.vehicle),
-                                              c.vehicle.fin_coefficient_factor);
+    plant = std::make_unique<plants::remus100::Remus100>(plants::remus100::coefficients(c.vehicle),
+                                                         c.vehicle.fin_coefficient_factor);
   } catch (const ParameterError& e) {
     const std::string& p = e.parameter();
     throw read.sources.error(p.starts_with("vehicle.") ? p : "vehicle.coefficients." + p,
                              e.message());
   }
-  const auto t = remus::solve_trim(*plant);
-  using I = remus::StateIndex;
+  const auto t = plants::remus100::solve_trim(*plant);
+  using I = plants::remus100::StateIndex;
   const auto& x = t.state;
   std::printf("straight-and-level trim (%s after %d Newton iterations, residual %.1e)\n",
               t.converged ? "converged" : "NOT converged", t.iterations, t.residual);

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <vector>
 
-#include "afsmc/benchmarks/cart_pole.hpp"
 #include "afsmc/control/afsmc_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
 #include "afsmc/sim/welch_spectrum.hpp"
 #include "afsmc/surface/chain_surface.hpp"
-#include "afsmc/surface/remus_surfaces.hpp"
+#include "plants/cart_pole/cart_pole.hpp"
+#include "plants/remus100/surfaces.hpp"
 
 namespace {
 
@@ -50,11 +50,12 @@ void BM_FiringStrengths(benchmark::State& state) {
 BENCHMARK(BM_FiringStrengths);
 
 void BM_PitchSurface(benchmark::State& state) {
-  const afsmc::LinearSurface surface = afsmc::pitch_surface(0.15, 1.0, 1.54);
+  const afsmc::LinearSurface surface = afsmc::plants::remus100::pitch_surface(0.15, 1.0, 1.54);
   int k = 0;
   for (auto _ : state) {
     const double z = sample(k++);
-    benchmark::DoNotOptimize(surface(afsmc::pitch_errors(10.0, z, 0.0, 0.01 * z, 0.0, 0.0)));
+    benchmark::DoNotOptimize(
+        surface(afsmc::plants::remus100::pitch_errors(10.0, z, 0.0, 0.01 * z, 0.0, 0.0)));
   }
 }
 BENCHMARK(BM_PitchSurface);
@@ -65,8 +66,8 @@ void BM_ChainSurfaceCartPole(benchmark::State& state) {
   afsmc::ChainSurfaceGains g;
   g.c = {0.25, 1.0};
   g.k = {5.0};
-  const afsmc::ChainSurface<afsmc::benchmarks::CartPole> surface(
-      afsmc::benchmarks::CartPole{afsmc::benchmarks::CartPoleParameters{}}, g);
+  const afsmc::ChainSurface<afsmc::plants::cart_pole::CartPole> surface(
+      afsmc::plants::cart_pole::CartPole{afsmc::plants::cart_pole::CartPoleParameters{}}, g);
   int k = 0;
   for (auto _ : state) {
     const double x = sample(k++);

@@ -8,15 +8,15 @@
 
 #include "afsmc/disturbance/gauss_markov.hpp"
 #include "afsmc/disturbance/ocean_current.hpp"
-#include "afsmc/plant/fin_actuator.hpp"
-#include "afsmc/plant/remus100.hpp"
-#include "afsmc/plant/trim.hpp"
+#include "plants/remus100/fin_actuator.hpp"
+#include "plants/remus100/remus100.hpp"
+#include "plants/remus100/trim.hpp"
 
 namespace {
 
-using afsmc::remus::FinVector;
-using afsmc::remus::Remus100;
-using afsmc::remus::State;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::Remus100;
+using afsmc::plants::remus100::State;
 
 State cruising_state() {
   State x;
@@ -65,10 +65,10 @@ void BM_Remus100Rk4Step(benchmark::State& bench) {
 BENCHMARK(BM_Remus100Rk4Step);
 
 void BM_FinActuatorAdvance(benchmark::State& bench) {
-  afsmc::remus::FinActuatorParameters p;
+  afsmc::plants::remus100::FinActuatorParameters p;
   p.rate_limit = 0.5;
   p.time_constant = 0.1;
-  afsmc::remus::FinActuator fins(p);
+  afsmc::plants::remus100::FinActuator fins(p);
   FinVector command(0.1, -0.1);
   for (auto _ : bench) {
     command = -command;
@@ -94,7 +94,7 @@ BENCHMARK(BM_GaussMarkovCurrentAdvance);
 void BM_Trim(benchmark::State& bench) {
   const Remus100 plant;
   for (auto _ : bench)
-    benchmark::DoNotOptimize(afsmc::remus::solve_trim(plant));
+    benchmark::DoNotOptimize(afsmc::plants::remus100::solve_trim(plant));
 }
 BENCHMARK(BM_Trim)->Unit(benchmark::kMicrosecond);
 

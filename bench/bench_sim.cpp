@@ -1,5 +1,6 @@
 // The simulator and campaigns, end to end (docs/performance.md has the measured figures):
-//   - one full SampledLoop<remus::Vehicle, remus::Autopilot>::step() (plant RK4, both
+//   - one full SampledLoop<plants::remus100::Vehicle, plants::remus100::Autopilot>::step() (plant
+//   RK4, both
 //     controllers, fins, current, sensors,
 //     metrics, logging) at h = Ts = 0.01 s on the shipped scenarios — target ≤ 0.7 µs;
 //   - the whole paper-disturbed run (200 s, assembled and flown) as simulated seconds per wall
@@ -16,12 +17,12 @@
 #include <vector>
 
 #include "afsmc/make_run.hpp"
-#include "afsmc/remus/assemble.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/csv_writer.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "plants/remus100/assemble.hpp"
 
 namespace {
 
@@ -31,13 +32,14 @@ std::filesystem::path scenario_path(const char* name) {
 
 void BM_SimulationStep(benchmark::State& bench, const char* scenario) {
   const afsmc::Scenario s = afsmc::io::load_scenario(scenario_path(scenario));
-  auto sim = std::make_unique<afsmc::remus::RemusLoop>(
-      afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation));
+  auto sim =
+      std::make_unique<afsmc::plants::remus100::RemusLoop>(afsmc::plants::remus100::make_loop(
+          s.config_of<afsmc::plants::remus100::Remus100Plant>(), s.simulation));
   for (auto _ : bench) {
     if (!sim->step()) {  // once per 20 000 steps: a fresh run, not timed
       bench.PauseTiming();
-      sim = std::make_unique<afsmc::remus::RemusLoop>(
-          afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation));
+      sim = std::make_unique<afsmc::plants::remus100::RemusLoop>(afsmc::plants::remus100::make_loop(
+          s.config_of<afsmc::plants::remus100::Remus100Plant>(), s.simulation));
       bench.ResumeTiming();
     }
   }

@@ -10,7 +10,7 @@
 # The commands: every shipped scenario run, checked and printed resolved; the schema of every
 # plant (Markdown and TOML); compare on the REMUS and on each benchmark plant; a campaign with
 # its kept runs; a sweep; `afsmc paper`. Left out of the digests: the manifests' afsmc_version
-# line (the version) and the campaigns' wall_time_s line (a timing).
+# line (the version) and the campaigns' wall_time_s and "wall time:" lines (a timing).
 set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 AFSMC OUT" >&2; exit 2; }
 afsmc="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
@@ -58,6 +58,7 @@ find . -type f ! -name '*.png' ! -name '*.svg' -print0 | sort -z |
     case "$f" in
     */afsmc-manifest.json) printf '%s  %s\n' "$(grep -v '"afsmc_version"' "$f" | sha256sum | cut -c1-64)" "$f" ;;
     */summary.json) printf '%s  %s\n' "$(grep -v '^  "wall_time_s"' "$f" | sha256sum | cut -c1-64)" "$f" ;;
+    */summary.md) printf '%s  %s\n' "$(grep -v 'wall time: ' "$f" | sha256sum | cut -c1-64)" "$f" ;;
     *) sha256sum "$f" ;;
     esac
   done > "$out/digests.txt"

@@ -1,6 +1,7 @@
-# afsmc::runs — every plant's make_run (afsmc/make_run.hpp), each plant's loop instantiated in one
-# translation unit of its own, so that what reads or writes scenarios never compiles a loop.
-file(GLOB runs_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runs/*.cpp)
+# afsmc::runs — every plant's make_run (afsmc/make_run.hpp): each plant's loop instantiated in the
+# one translation unit of its folder, plants/NAME/run.cpp, so that what reads or writes scenarios
+# never compiles a loop.
+file(GLOB runs_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plants/*/run.cpp)
 add_library(afsmc_runs STATIC ${runs_sources})
 add_library(afsmc::runs ALIAS afsmc_runs)
 set_target_properties(afsmc_runs PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME runs)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes include/afsmc/plant/remus100_coefficients.hpp from data/remus100-prestero2001.csv.
+"""Writes plants/remus100/remus100_coefficients.hpp from data/remus100-prestero2001.csv.
 
 The header is committed; this script documents where its numbers come from and is run by hand
 when the data file changes:  /usr/bin/python3 tools/gen_remus_coefficients.py
@@ -10,7 +10,7 @@ import pathlib
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CSV = ROOT / "data" / "remus100-prestero2001.csv"
-OUT = ROOT / "include" / "afsmc" / "plant" / "remus100_coefficients.hpp"
+OUT = ROOT / "plants" / "remus100" / "remus100_coefficients.hpp"
 
 # Parameters that enter the equations of motion. Geometry used only to derive the coefficients
 # (Myring profile, fin planform, ...) stays in the CSV: overriding it would change nothing.
@@ -40,7 +40,7 @@ def main() -> None:
 #include <array>
 #include <string_view>
 
-namespace afsmc::remus {{
+namespace afsmc::plants::remus100 {{
 
 //! The canonical REMUS 100 parameter and coefficient set of Prestero (2001), "as simulated"
 //! (thesis Appendix B/C, Tables 4.2/4.3 after the Table 8.2 corrections). Body origin at the
@@ -63,7 +63,7 @@ inline constexpr std::array<CoefficientField, {len(chosen)}> kRemus100Fields{{{{
 {chr(10).join(fields)}
 }}}};
 
-}}  // namespace afsmc::remus
+}}  // namespace afsmc::plants::remus100
 // clang-format on
 """
     OUT.write_text(text)

@@ -29,8 +29,8 @@ using ChannelReferences = std::vector<std::pair<ReferenceConfig, ReferenceUnits>
 //! What a plant declares to be flown from a scenario file, as a law declares itself to the
 //! LawList: its `plant = "NAME"`, a line of doc, the Config of its part of a scenario (its keys
 //! by describe(), found by ADL), its channels' references, and make_run (defined in the one
-//! translation unit of the plant that instantiates its loop, src/runs/; a reader of scenarios
-//! never pays for a loop).
+//! translation unit of the plant that instantiates its loop, plants/NAME/run.cpp; a reader of
+//! scenarios never pays for a loop).
 template <class P>
 concept PlantDescription = std::default_initializable<typename P::Config> &&
     std::equality_comparable<typename P::Config> &&
@@ -68,10 +68,10 @@ struct PlantList {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
       using R = decltype(f(At<0>{}));
       if constexpr (std::is_void_v<R>) {
-        ((index == I ? (f(At<I>{}), true) : false) || ...);
+        (void)((index == I ? (f(At<I>{}), true) : false) || ...);
       } else {
         std::optional<R> r;
-        ((index == I ? (r.emplace(f(At<I>{})), true) : false) || ...);
+        (void)((index == I ? (r.emplace(f(At<I>{})), true) : false) || ...);
         return std::move(*r);
       }
     }

@@ -1,16 +1,17 @@
 #pragma once
 
-#include "afsmc/benchmarks/ball_beam_plant.hpp"
-#include "afsmc/benchmarks/cart_pole_plant.hpp"
-#include "afsmc/benchmarks/tora_plant.hpp"
 #include "afsmc/plant_list.hpp"
-#include "afsmc/remus/plant.hpp"
+#include "plants/ball_beam/plant.hpp"
+#include "plants/cart_pole/plant.hpp"
+#include "plants/remus100/plant.hpp"
+#include "plants/tora/plant.hpp"
 
 namespace afsmc {
 
 //! Every plant a scenario can fly, in the order of the `plant` key's choices; the first is the
-//! default. A plant is added here (and its run in src/runs/), as a law is added to LawList.
-using Plants = PlantList<remus::Remus100Plant, benchmarks::BallBeamPlant, benchmarks::CartPolePlant,
-                         benchmarks::ToraPlant>;
+//! default. A plant is its folder plants/NAME/ (its description plant.hpp, its loop compiled
+//! by run.cpp) and its line here, as a law is added to LawList.
+using Plants = PlantList<plants::remus100::Remus100Plant, plants::ball_beam::BallBeamPlant,
+                         plants::cart_pole::CartPolePlant, plants::tora::ToraPlant>;
 
 }  // namespace afsmc

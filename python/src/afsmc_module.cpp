@@ -27,9 +27,6 @@
 #include "afsmc/disturbance/ocean_current.hpp"
 #include "afsmc/fuzzy/gaussian_partition.hpp"
 #include "afsmc/laws/builtin_laws.hpp"
-#include "afsmc/plant/remus100.hpp"
-#include "afsmc/plant/trim.hpp"
-#include "afsmc/surface/remus_surfaces.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
@@ -37,6 +34,9 @@
 #include "afsmc_io/campaign_summary.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "plants/remus100/remus100.hpp"
+#include "plants/remus100/surfaces.hpp"
+#include "plants/remus100/trim.hpp"
 
 namespace py = pybind11;
 
@@ -515,32 +515,34 @@ void bind_core(py::module_& core) {
       .def_property_readonly("kappa_hat", [](const AfsmcChannel& c) { return c.state.kappa_hat; })
       .def_property_readonly("u", [](const AfsmcChannel& c) { return c.state.u; });
 
-  py::class_<afsmc::remus::Remus100>(
+  py::class_<afsmc::plants::remus100::Remus100>(
       core, "Remus100",
       "the REMUS 100's 6-DOF model (Prestero 2001's coefficients): state x = [u v w p q r x y z "
       "phi theta psi] (body velocities [m/s, rad/s], NED position [m], Euler angles [rad]), "
       "fins [delta_s, delta_r] [rad]")
       .def(py::init([](double fin_coefficient_factor) {
-             return afsmc::remus::Remus100({}, fin_coefficient_factor);
+             return afsmc::plants::remus100::Remus100({}, fin_coefficient_factor);
            }),
            py::arg("fin_coefficient_factor") = 1.0)
       .def(
           "derivative",
-          [](const afsmc::remus::Remus100& plant, const afsmc::remus::State& x,
-             const afsmc::remus::FinVector& fins, const Eigen::Vector3d& current_ned) {
-            return afsmc::remus::State(plant.derivative(x, fins, current_ned));
+          [](const afsmc::plants::remus100::Remus100& plant,
+             const afsmc::plants::remus100::State& x,
+             const afsmc::plants::remus100::FinVector& fins, const Eigen::Vector3d& current_ned) {
+            return afsmc::plants::remus100::State(plant.derivative(x, fins, current_ned));
           },
           py::arg("x"), py::arg("fins"), py::arg("current_ned") = Eigen::Vector3d::Zero(),
           "dx/dt at x with the fins at `fins` in an ocean current current_ned [m/s, NED]")
       .def(
           "trim",
-          [](const afsmc::remus::Remus100& plant, double heading) {
-            afsmc::remus::TrimOptions o;
+          [](const afsmc::plants::remus100::Remus100& plant, double heading) {
+            afsmc::plants::remus100::TrimOptions o;
             o.heading = heading;
-            const afsmc::remus::TrimResult t = afsmc::remus::solve_trim(plant, o);
+            const afsmc::plants::remus100::TrimResult t =
+                afsmc::plants::remus100::solve_trim(plant, o);
             py::dict out;
-            out["state"] = afsmc::remus::State(t.state);
-            out["fins"] = afsmc::remus::FinVector(t.fins);
+            out["state"] = afsmc::plants::remus100::State(t.state);
+            out["fins"] = afsmc::plants::remus100::FinVector(t.fins);
             out["residual"] = t.residual;
             out["iterations"] = t.iterations;
             out["converged"] = t.converged;
@@ -548,7 +550,7 @@ void bind_core(py::module_& core) {
           },
           py::arg("heading") = 0.0,
           "straight-and-level trim at the constant thrust (afsmc trim): state, fins, residual")
-      .def_property_readonly("mass_matrix", &afsmc::remus::Remus100::mass_matrix);
+      .def_property_readonly("mass_matrix", &afsmc::plants::remus100::Remus100::mass_matrix);
 
   const auto coefficients = [](const afsmc::LinearSurface& surface) {
     return Eigen::VectorXd(surface.coefficients);
@@ -556,12 +558,13 @@ void bind_core(py::module_& core) {
   core.def(
       "pitch_surface",
       [=](double k1, double k2, double u0) {
-        return coefficients(afsmc::pitch_surface(k1, k2, u0));
+        return coefficients(afsmc::plants::remus100::pitch_surface(k1, k2, u0));
       },
       py::arg("k1"), py::arg("k2"), py::arg("u0"),
       "Eq. (80)'s coefficients a: s_p = a . [z_d - z, theta_d - theta, q_d - q]");
   core.def(
-      "yaw_surface", [=](double lambda) { return coefficients(afsmc::yaw_surface(lambda)); },
+      "yaw_surface",
+      [=](double lambda) { return coefficients(afsmc::plants::remus100::yaw_surface(lambda)); },
       py::arg("lam"), "Eq. (86)'s coefficients a: s_y = a . [ssa(psi_d - psi), r_d - r]");
 
   py::class_<afsmc::OceanCurrent>(core, "OceanCurrent",

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <random>
 
-#include "afsmc/benchmarks/ball_beam.hpp"
-#include "afsmc/benchmarks/cart_pole.hpp"
 #include "afsmc/math/dual.hpp"
+#include "plants/ball_beam/ball_beam.hpp"
+#include "plants/cart_pole/cart_pole.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ using afsmc::ChainSurface;
 using afsmc::ChainSurfaceGains;
 using afsmc::Dual;
 using afsmc::ReferenceSample;
-using afsmc::benchmarks::BallBeam;
+using afsmc::plants::ball_beam::BallBeam;
 using Q = std::array<double, 4>;
 
 TEST(Dual, NestedDualsGiveSecondDerivatives) {
@@ -104,15 +104,15 @@ void expect_derivative_is_the_finite_difference(const Model& model, const Q& sca
 }
 
 TEST(ChainSurface, DerivativeAlongTheModelIsTheFiniteDifference) {
-  expect_derivative_is_the_finite_difference(BallBeam{afsmc::benchmarks::BallBeamParameters{}},
-                                             {0.4, 0.5, 0.4, 1.0}, 2.0,
-                                             gains(BacksteppingForm::paper));
+  expect_derivative_is_the_finite_difference(
+      BallBeam{afsmc::plants::ball_beam::BallBeamParameters{}}, {0.4, 0.5, 0.4, 1.0}, 2.0,
+      gains(BacksteppingForm::paper));
   ChainSurfaceGains cart_pole;
   cart_pole.c = {0.25, 1.0};
   cart_pole.k = {5.0};
   expect_derivative_is_the_finite_difference(
-      afsmc::benchmarks::CartPole{afsmc::benchmarks::CartPoleParameters{}}, {2.0, 1.0, 0.5, 2.0},
-      10.0, cart_pole);
+      afsmc::plants::cart_pole::CartPole{afsmc::plants::cart_pole::CartPoleParameters{}},
+      {2.0, 1.0, 0.5, 2.0}, 10.0, cart_pole);
 }
 
 TEST(ChainSurface, PaperFormIsTheRecursionWrittenOutByHand) {
@@ -121,7 +121,7 @@ TEST(ChainSurface, PaperFormIsTheRecursionWrittenOutByHand) {
   //   z̃ = z_d − r, z̃' = −ṙ, z̃'' = −B(r α̇² − g sin α) on the design model,
   //   φ₁ = (c₀ z̃ + c₁ z̃')/(B g),  φ̇₁ = (c₀ z̃' + c₁ z̃'')/(B g),
   //   e₁ = −α − φ₁,  φ₂ = φ̇₁ − K₁ e₁,  s = −α̇ − φ₂.
-  afsmc::benchmarks::BallBeamParameters p;
+  afsmc::plants::ball_beam::BallBeamParameters p;
   const BallBeam model{p};
   const double B = p.rolling_factor(), g = p.gravity, c0 = 1.0, c1 = 2.0, k1 = 4.0;
   const ChainSurface<BallBeam> surface(model, gains(BacksteppingForm::paper));
@@ -143,7 +143,7 @@ TEST(ChainSurface, PaperFormIsTheRecursionWrittenOutByHand) {
 TEST(ChainSurface, TextbookFormAddsTheCrossTermOfEquation27) {
   // s_textbook − s_paper = −(∂V₁/∂z̃')·g₁(α), V₁ = ½Z̃ᵀPZ̃, AᵀP + PA = −I for A = [0 1; −c₀ −c₁]:
   // p₁₂ = 1/(2c₀), p₂₂ = (1 + c₀)/(2c₀c₁).
-  afsmc::benchmarks::BallBeamParameters p;
+  afsmc::plants::ball_beam::BallBeamParameters p;
   const BallBeam model{p};
   const double c0 = 1.0, c1 = 2.0;
   const ChainSurface<BallBeam> paper(model, gains(BacksteppingForm::paper));
@@ -160,7 +160,7 @@ TEST(ChainSurface, TextbookFormAddsTheCrossTermOfEquation27) {
 
 TEST(ChainSurface, ControlDirectionIsConstantOverTheBeam) {
   // d = sgn(∂ṡ/∂τ) = −1: s = −α̇ − φ₂ and τ reaches α̈ with gain 1/(M r² + J + J_b) > 0.
-  const BallBeam model{afsmc::benchmarks::BallBeamParameters{}};
+  const BallBeam model{afsmc::plants::ball_beam::BallBeamParameters{}};
   const ChainSurface<BallBeam> surface(model, gains(BacksteppingForm::textbook));
   for (double r = -0.5; r <= 0.5; r += 0.05)
     for (double a = -1.0; a <= 1.0; a += 0.1) {
@@ -174,27 +174,27 @@ TEST(ChainSurface, ControlDirectionOfTheCartPoleHoldsBelowSixtyDegrees) {
   // which φ₂ depends through ẋ with ∂φ₂/∂ẋ = −(c₀ + K₁c₁)/g₁(0) (paper form). d = sgn(∂ṡ/∂F)
   // = +1 while the first term wins: for c = [0.25, 1], K₁ = 5 up to |θ| ≈ 69°; beyond, the sign
   // flips (and with c₀ + K₁c₁ ≳ 14.7 it flips at θ = 0 already: docs/plants.md).
-  const afsmc::benchmarks::CartPole model{afsmc::benchmarks::CartPoleParameters{}};
+  const afsmc::plants::cart_pole::CartPole model{afsmc::plants::cart_pole::CartPoleParameters{}};
   ChainSurfaceGains g;
   g.c = {0.25, 1.0};
   g.k = {5.0};
   g.form = BacksteppingForm::paper;
-  const ChainSurface<afsmc::benchmarks::CartPole> surface(model, g);
+  const ChainSurface<afsmc::plants::cart_pole::CartPole> surface(model, g);
   for (double x = -2.4; x <= 2.4; x += 0.4)
     for (double theta = -60.0; theta <= 60.0; theta += 5.0)
       for (double rate : {-2.0, 0.0, 2.0}) {
-        const afsmc::benchmarks::CartPole::State q{x, 0.5, afsmc::deg2rad(theta), rate};
+        const afsmc::plants::cart_pole::CartPole::State q{x, 0.5, afsmc::deg2rad(theta), rate};
         const double gain = surface.evaluate({q[0], q[1], q[2], q[3]}, {1.0, 0.0, 0.0}).gain;
         EXPECT_GT(gain, 0.0) << "x " << x << " theta " << theta << " rate " << rate;
       }
   for (const double theta : {-80.0, 80.0})
     EXPECT_LT(surface.evaluate({0.0, 0.0, afsmc::deg2rad(theta), 0.0}, {1.0, 0.0, 0.0}).gain, 0.0);
   g.k = {15.0};  // c₀ + K₁c₁ = 15.25: the direction flips at the equilibrium itself
-  EXPECT_LT(ChainSurface<afsmc::benchmarks::CartPole>(model, g).evaluate({}, {}).gain, 0.0);
+  EXPECT_LT(ChainSurface<afsmc::plants::cart_pole::CartPole>(model, g).evaluate({}, {}).gain, 0.0);
 }
 
 TEST(ChainSurface, RejectsGainsThatCannotStabilize) {
-  const BallBeam model{afsmc::benchmarks::BallBeamParameters{}};
+  const BallBeam model{afsmc::plants::ball_beam::BallBeamParameters{}};
   ChainSurfaceGains g = gains(BacksteppingForm::paper);
   g.c = {-1.0, 2.0};
   EXPECT_THROW(ChainSurface<BallBeam>(model, g), afsmc::ParameterError);

@@ -9,13 +9,13 @@
 #include <cmath>
 #include <complex>
 
-#include "afsmc/control/depth_outer_loop.hpp"
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/math/angle.hpp"
-#include "afsmc/plant/nomoto_model.hpp"
-#include "afsmc/plant/reduced_pitch_model.hpp"
-#include "afsmc/plant/reduced_yaw_model.hpp"
 #include "afsmc/random.hpp"
+#include "plants/remus100/depth_outer_loop.hpp"
+#include "plants/remus100/nomoto_model.hpp"
+#include "plants/remus100/reduced_pitch_model.hpp"
+#include "plants/remus100/reduced_yaw_model.hpp"
 
 namespace {
 
@@ -125,8 +125,8 @@ TEST(IntegralSmcChannel, AntiWindupAndInvalidSamples) {
 // r/δr(s) = c·(sI − A)⁻¹·b at s → 0, with A written out here from Prestero's linear terms (the
 // quadratic ones vanish at v = r = 0), independently of fit_nomoto's numerical Jacobian.
 TEST(NomotoModel, MatchesTheLowFrequencyResponseOfTheYawModel) {
-  const afsmc::remus::ReducedYawModel yaw({}, 1.54);
-  const afsmc::remus::NomotoModel n = afsmc::remus::fit_nomoto(yaw);
+  const afsmc::plants::remus100::ReducedYawModel yaw({}, 1.54);
+  const afsmc::plants::remus100::NomotoModel n = afsmc::plants::remus100::fit_nomoto(yaw);
   const auto& c = yaw.c;
   const double u0 = yaw.u0;
   Eigen::Matrix2d linear;  // [Y; N] = linear·[v; r]
@@ -150,12 +150,12 @@ TEST(NomotoModel, MatchesTheLowFrequencyResponseOfTheYawModel) {
 // Heading: ψ 0 → 30° on the 2-state yaw model with the law designed on its Nomoto reduction (no
 // v measured), a constant 1° rudder bias in the plant; the integral makes ψ̃ → 0.
 TEST(IntegralSmcHeading, TurnsTheRightWayAndRemovesABias) {
-  const afsmc::remus::ReducedYawModel model({}, 1.54);
-  const afsmc::remus::NomotoModel nomoto = afsmc::remus::fit_nomoto(model);
+  const afsmc::plants::remus100::ReducedYawModel model({}, 1.54);
+  const afsmc::plants::remus100::NomotoModel nomoto = afsmc::plants::remus100::fit_nomoto(model);
   const IntegralSmcParameters p{1.0, 2.0, 0.05, 0.1, true, deg2rad(13.6)};
   IntegralSmcState s;
-  afsmc::remus::ReducedYawModel::State x{0.0, 0.0, 0.0};
-  Rk4<afsmc::remus::ReducedYawModel::State> rk4;
+  afsmc::plants::remus100::ReducedYawModel::State x{0.0, 0.0, 0.0};
+  Rk4<afsmc::plants::remus100::ReducedYawModel::State> rk4;
   const double Ts = 0.01, psi_d = deg2rad(30.0), bias = deg2rad(1.0);
   double first_fin = 0, max_r = 0;
   for (int k = 0; k < 9000; ++k) {
@@ -177,23 +177,23 @@ TEST(IntegralSmcHeading, TurnsTheRightWayAndRemovesABias) {
 // buoyant vehicle rises). At rest θ = w_b/u0, which the inner integral tracks exactly, so the
 // proportional outer loop needs z̃ = (w_b/u0)/γ; the outer integral removes that offset.
 TEST(IntegralSmcDepth, OuterIntegralRemovesTheDepthOffset) {
-  const afsmc::remus::ReducedPitchModel model({}, 1.54);
+  const afsmc::plants::remus100::ReducedPitchModel model({}, 1.54);
   const double Ts = 0.01, z_d = 10.0, w_b = -0.05;
   const auto fly = [&](double k_z, double& first_fin, double& min_theta) {
-    const afsmc::DepthLoopParameters outer{-0.3, k_z, deg2rad(20.0)};
+    const afsmc::plants::remus100::DepthLoopParameters outer{-0.3, k_z, deg2rad(20.0)};
     const IntegralSmcParameters inner{2.0, 2.0, 0.05, 0.1, true, deg2rad(13.6)};
-    afsmc::DepthLoopState xo;
+    afsmc::plants::remus100::DepthLoopState xo;
     IntegralSmcState xi;
-    afsmc::remus::ReducedPitchModel::State x{0.0, 0.0, 0.0};
-    Rk4<afsmc::remus::ReducedPitchModel::State> rk4;
+    afsmc::plants::remus100::ReducedPitchModel::State x{0.0, 0.0, 0.0};
+    Rk4<afsmc::plants::remus100::ReducedPitchModel::State> rk4;
     for (int k = 0; k < 20000; ++k) {
       const double z_err = z_d - x[0];
-      const auto c = afsmc::pitch_command(outer, xo, z_err);
+      const auto c = afsmc::plants::remus100::pitch_command(outer, xo, z_err);
       const NominalAttitudeDynamics m{model.f5(x[1], x[2]), model.g52()};
       const auto out = afsmc::step(inner, xi, {c.theta_d - x[1], -x[2], 0.0}, m, Ts);
-      (void)afsmc::advance(outer, xo, c, z_err, Ts,
-                           afsmc::saturation_side(out.u_unsaturated, inner.u_max),
-                           afsmc::control_direction(m));
+      (void)afsmc::plants::remus100::advance(outer, xo, c, z_err, Ts,
+                                             afsmc::saturation_side(out.u_unsaturated, inner.u_max),
+                                             afsmc::control_direction(m));
       if (k == 0) first_fin = out.u;
       rk4.do_step(
           [&](const auto& y, auto& dy, double) {

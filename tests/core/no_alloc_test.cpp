@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "afsmc/control/afsmc_channel.hpp"
-#include "afsmc/control/depth_outer_loop.hpp"
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
 #include "afsmc/make_run.hpp"
-#include "afsmc/plant/reduced_pitch_model.hpp"
-#include "afsmc/remus/sensor_noise.hpp"
-#include "afsmc/surface/remus_surfaces.hpp"
 #include "allocation_counter.hpp"
+#include "plants/remus100/depth_outer_loop.hpp"
+#include "plants/remus100/reduced_pitch_model.hpp"
+#include "plants/remus100/sensor_noise.hpp"
+#include "plants/remus100/surfaces.hpp"
 
 namespace {
 
@@ -32,16 +32,17 @@ TEST(NoAllocation, AfsmcStepSurfacesAndFuzzyInference) {
   p.freeze_on_saturation = true;
   p.u_max = 0.24;
   afsmc::AfsmcState x = afsmc::initial_state(p);
-  const afsmc::LinearSurface pitch = afsmc::pitch_surface(0.15, 1.0, 1.54);
-  const afsmc::LinearSurface yaw = afsmc::yaw_surface(1.0);
-  const afsmc::remus::ReducedPitchModel model({}, 1.54);
+  const afsmc::LinearSurface pitch = afsmc::plants::remus100::pitch_surface(0.15, 1.0, 1.54);
+  const afsmc::LinearSurface yaw = afsmc::plants::remus100::yaw_surface(1.0);
+  const afsmc::plants::remus100::ReducedPitchModel model({}, 1.54);
   afsmc::SmcState smc_state;
   double sink = 0.0;
   const long n = allocations_during([&] {
     for (int k = 0; k < 10000; ++k) {
       const double z = 0.001 * k;
-      const double s = pitch(afsmc::pitch_errors(10.0, z, 0.0, -0.02, 0.0, 0.01)) +
-                       yaw(afsmc::yaw_errors(0.5, 0.1 * k, 0.0, 0.0));
+      const double s =
+          pitch(afsmc::plants::remus100::pitch_errors(10.0, z, 0.0, -0.02, 0.0, 0.01)) +
+          yaw(afsmc::plants::remus100::yaw_errors(0.5, 0.1 * k, 0.0, 0.0));
       sink += afsmc::step(p, x, s, 0.01).u;
       sink += afsmc::step(afsmc::SmcParameters{0.1}, smc_state, s, {0.2, 1.5}).u;
       sink += model.derivative({z, 0.01, 0.0}, 0.1)[2];
@@ -53,20 +54,22 @@ TEST(NoAllocation, AfsmcStepSurfacesAndFuzzyInference) {
 
 TEST(NoAllocation, BaselineStepsAndSensorNoise) {
   const afsmc::PidParameters pid{10.345, 0.21, 5.0, 1.0, 0.24};
-  const afsmc::DepthLoopParameters outer{-0.772, 0.05, 0.35};
+  const afsmc::plants::remus100::DepthLoopParameters outer{-0.772, 0.05, 0.35};
   const afsmc::IntegralSmcParameters ismc{1.0, 2.0, 0.05, 0.1, true, 0.24};
   afsmc::PidState pid_state;
-  afsmc::DepthLoopState outer_state;
+  afsmc::plants::remus100::DepthLoopState outer_state;
   afsmc::IntegralSmcState ismc_state;
-  afsmc::remus::SensorNoise noise({0.02, 0.001, 0.002, 0.003, 0.004}, 3);
+  afsmc::plants::remus100::SensorNoise noise({0.02, 0.001, 0.002, 0.003, 0.004}, 3);
   double sink = 0.0;
   const long n = allocations_during([&] {
     for (int k = 0; k < 10000; ++k) {
-      const afsmc::remus::Measurement m = noise.measure({0.001 * k, -0.02, 0.01, 0.5, 0.0});
-      const auto c = afsmc::pitch_command(outer, outer_state, 10.0 - m.z);
+      const afsmc::plants::remus100::Measurement m =
+          noise.measure({0.001 * k, -0.02, 0.01, 0.5, 0.0});
+      const auto c = afsmc::plants::remus100::pitch_command(outer, outer_state, 10.0 - m.z);
       const auto u = afsmc::step(pid, pid_state, c.theta_d - m.theta, -m.q, 0.01);
-      (void)afsmc::advance(outer, outer_state, c, 10.0 - m.z, 0.01,
-                           afsmc::saturation_side(u.u_unsaturated, pid.u_max), 1.0);
+      (void)afsmc::plants::remus100::advance(outer, outer_state, c, 10.0 - m.z, 0.01,
+                                             afsmc::saturation_side(u.u_unsaturated, pid.u_max),
+                                             1.0);
       sink += u.u + afsmc::step(ismc, ismc_state, {0.5 - m.psi, -m.r, 0.0}, {0.1, -1.7}, 0.01).u;
     }
   });
@@ -81,9 +84,9 @@ TEST(NoAllocation, SimulatorStepsWithBaselinesAndNoise) {
        {std::pair{"pid", "integral_smc"}, {"integral_smc", "pid"}, {"afsmc", "smc"}}) {
     afsmc::Scenario s;
     s.simulation.duration_s = 20.0;
-    auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+    auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
     r.vehicle.fin_coefficient_factor = 2.0;
-    r.current.model = afsmc::remus::CurrentModel::gauss_markov;
+    r.current.model = afsmc::plants::remus100::CurrentModel::gauss_markov;
     r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
     r.current.direction_random = true;
     r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};

@@ -7,19 +7,19 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <cmath>
 
-#include "afsmc/control/depth_outer_loop.hpp"
 #include "afsmc/control/pid_channel.hpp"
 #include "afsmc/math/angle.hpp"
-#include "afsmc/plant/reduced_pitch_model.hpp"
-#include "afsmc/plant/reduced_yaw_model.hpp"
+#include "plants/remus100/depth_outer_loop.hpp"
+#include "plants/remus100/reduced_pitch_model.hpp"
+#include "plants/remus100/reduced_yaw_model.hpp"
 
 namespace {
 
 using afsmc::deg2rad;
-using afsmc::DepthLoopParameters;
-using afsmc::DepthLoopState;
 using afsmc::PidParameters;
 using afsmc::PidState;
+using afsmc::plants::remus100::DepthLoopParameters;
+using afsmc::plants::remus100::DepthLoopState;
 namespace odeint = boost::numeric::odeint;
 
 template <typename State>
@@ -93,37 +93,39 @@ TEST(PidChannel, InvalidSampleHoldsTheCommand) {
 }
 
 TEST(DepthOuterLoop, NoseDownAboveTheDepthClampedAndValidated) {
-  const DepthLoopParameters p{-0.772, 0.0, deg2rad(20.0)};
-  DepthLoopState x;
+  const afsmc::plants::remus100::DepthLoopParameters p{-0.772, 0.0, deg2rad(20.0)};
+  afsmc::plants::remus100::DepthLoopState x;
   // Prestero's θ_d = γ·(z_d − z): 0.1 m above the depth → 0.0772 rad nose down.
-  EXPECT_DOUBLE_EQ(afsmc::pitch_command(p, x, 0.1).theta_d, -0.0772);
-  EXPECT_DOUBLE_EQ(afsmc::pitch_command(p, x, 10.0).theta_d, -deg2rad(20.0));
-  EXPECT_DOUBLE_EQ(afsmc::pitch_command(p, x, -10.0).theta_d, deg2rad(20.0));
-  EXPECT_TRUE(std::isnan(afsmc::pitch_command(p, x, std::nan("")).theta_d));
-  EXPECT_EQ(parameter_of(DepthLoopParameters{0.5}), "gamma");
-  EXPECT_EQ(parameter_of(DepthLoopParameters{-0.5, -1.0}), "integral_gain");
-  EXPECT_EQ(parameter_of(DepthLoopParameters{-0.5, 0.0, 2.0}), "theta_max");
+  EXPECT_DOUBLE_EQ(afsmc::plants::remus100::pitch_command(p, x, 0.1).theta_d, -0.0772);
+  EXPECT_DOUBLE_EQ(afsmc::plants::remus100::pitch_command(p, x, 10.0).theta_d, -deg2rad(20.0));
+  EXPECT_DOUBLE_EQ(afsmc::plants::remus100::pitch_command(p, x, -10.0).theta_d, deg2rad(20.0));
+  EXPECT_TRUE(std::isnan(afsmc::plants::remus100::pitch_command(p, x, std::nan("")).theta_d));
+  EXPECT_EQ(parameter_of(afsmc::plants::remus100::DepthLoopParameters{0.5}), "gamma");
+  EXPECT_EQ(parameter_of(afsmc::plants::remus100::DepthLoopParameters{-0.5, -1.0}),
+            "integral_gain");
+  EXPECT_EQ(parameter_of(afsmc::plants::remus100::DepthLoopParameters{-0.5, 0.0, 2.0}),
+            "theta_max");
 }
 
 TEST(DepthOuterLoop, IntegralAntiWindup) {
-  const DepthLoopParameters p{-0.5, 0.1, deg2rad(20.0)};
-  DepthLoopState x;
+  const afsmc::plants::remus100::DepthLoopParameters p{-0.5, 0.1, deg2rad(20.0)};
+  afsmc::plants::remus100::DepthLoopState x;
   // Within the limits: ∫z̃ += Ts·z̃.
-  auto c = afsmc::pitch_command(p, x, 0.2);
-  EXPECT_TRUE(afsmc::advance(p, x, c, 0.2, 0.01, 0, 1.0));
+  auto c = afsmc::plants::remus100::pitch_command(p, x, 0.2);
+  EXPECT_TRUE(afsmc::plants::remus100::advance(p, x, c, 0.2, 0.01, 0, 1.0));
   EXPECT_DOUBLE_EQ(x.integral.value, 0.002);
   // θ_d clamped at −θ_max and the integral would push it further down: frozen.
-  c = afsmc::pitch_command(p, x, 5.0);
-  EXPECT_FALSE(afsmc::advance(p, x, c, 5.0, 0.01, 0, 1.0));
+  c = afsmc::plants::remus100::pitch_command(p, x, 5.0);
+  EXPECT_FALSE(afsmc::plants::remus100::advance(p, x, c, 5.0, 0.01, 0, 1.0));
   // Above the depth the integral lowers θ_d, which with d = +1 raises the fin (∂u/∂θ_d ~ −d):
   // frozen at +u_max, free at −u_max.
-  c = afsmc::pitch_command(p, x, 0.2);
-  EXPECT_FALSE(afsmc::advance(p, x, c, 0.2, 0.01, +1, 1.0));
-  EXPECT_TRUE(afsmc::advance(p, x, c, 0.2, 0.01, -1, 1.0));
+  c = afsmc::plants::remus100::pitch_command(p, x, 0.2);
+  EXPECT_FALSE(afsmc::plants::remus100::advance(p, x, c, 0.2, 0.01, +1, 1.0));
+  EXPECT_TRUE(afsmc::plants::remus100::advance(p, x, c, 0.2, 0.01, -1, 1.0));
   EXPECT_DOUBLE_EQ(x.integral.value, 0.004);
   // No integral gain: nothing advances.
-  DepthLoopState y;
-  EXPECT_FALSE(afsmc::advance({-0.5, 0.0}, y, c, 0.2, 0.01, 0, 1.0));
+  afsmc::plants::remus100::DepthLoopState y;
+  EXPECT_FALSE(afsmc::plants::remus100::advance({-0.5, 0.0}, y, c, 0.2, 0.01, 0, 1.0));
 }
 
 // Prestero's depth autopilot (γ, Kp, td of data/remus100-prestero2001.csv) on the reduced pitch
@@ -131,20 +133,20 @@ TEST(DepthOuterLoop, IntegralAntiWindup) {
 // where the fin that balances f5(0, 0) (the W − B and metacentric terms at θ = 0) leaves the
 // inner loop an error e_θ = −δs/Kp, i.e. z̃ = (θ_d at rest)/γ.
 TEST(PidDepthAutopilot, PresteroGainsOnTheReducedPitchModel) {
-  const afsmc::remus::ReducedPitchModel model({}, 1.54);
+  const afsmc::plants::remus100::ReducedPitchModel model({}, 1.54);
   ASSERT_LT(model.g52(), 0.0);  // +δs: nose down
   const double limit = deg2rad(13.6), Ts = 0.01, z_d = 10.0;
-  const DepthLoopParameters outer{-0.772, 0.0, deg2rad(20.0)};
+  const afsmc::plants::remus100::DepthLoopParameters outer{-0.772, 0.0, deg2rad(20.0)};
   const PidParameters inner{10.345, 0.21, PidParameters::kInf, 1.0, limit};
   outer.validate();
   inner.validate();
-  DepthLoopState xo;
+  afsmc::plants::remus100::DepthLoopState xo;
   PidState xi;
-  afsmc::remus::ReducedPitchModel::State x{0.0, 0.0, 0.0};
-  Rk4<afsmc::remus::ReducedPitchModel::State> rk4;
+  afsmc::plants::remus100::ReducedPitchModel::State x{0.0, 0.0, 0.0};
+  Rk4<afsmc::plants::remus100::ReducedPitchModel::State> rk4;
   double first_fin = 0, min_theta = 0, max_fin = 0;
   for (int k = 0; k < 12000; ++k) {
-    const auto c = afsmc::pitch_command(outer, xo, z_d - x[0]);
+    const auto c = afsmc::plants::remus100::pitch_command(outer, xo, z_d - x[0]);
     const double fin = afsmc::step(inner, xi, c.theta_d - x[1], -x[2], Ts).u;
     if (k == 0) first_fin = fin;
     max_fin = std::max(max_fin, std::abs(fin));
@@ -165,14 +167,14 @@ TEST(PidDepthAutopilot, PresteroGainsOnTheReducedPitchModel) {
 // ψ̃ > 0 asks for a starboard turn, which with Prestero's rudder is δr < 0; the integral removes
 // the steady error that a constant yaw-moment bias (a 1° rudder offset) leaves to a PD.
 TEST(PidHeadingAutopilot, TurnsTheRightWayAndTheIntegralRemovesABias) {
-  const afsmc::remus::ReducedYawModel model({}, 1.54);
+  const afsmc::plants::remus100::ReducedYawModel model({}, 1.54);
   ASSERT_LT(model.input_gain()[1], 0.0);  // +δr: turns to port
   const double limit = deg2rad(13.6), Ts = 0.01, psi_d = deg2rad(30.0), bias = deg2rad(1.0);
   const auto fly = [&](double ti, double& first_fin, double& max_r) {
     const PidParameters p{2.8, 1.5, ti, 1.0, limit};
     PidState s;
-    afsmc::remus::ReducedYawModel::State x{0.0, 0.0, 0.0};
-    Rk4<afsmc::remus::ReducedYawModel::State> rk4;
+    afsmc::plants::remus100::ReducedYawModel::State x{0.0, 0.0, 0.0};
+    Rk4<afsmc::plants::remus100::ReducedYawModel::State> rk4;
     for (int k = 0; k < 9000; ++k) {
       const double fin = afsmc::step(p, s, afsmc::ssa(psi_d - x[0]), -x[2], Ts).u;
       if (k == 0) first_fin = fin;

@@ -9,12 +9,12 @@
 
 #include "afsmc/control/afsmc_channel.hpp"
 #include "afsmc/math/angle.hpp"
-#include "afsmc/plant/reduced_pitch_model.hpp"
-#include "afsmc/surface/remus_surfaces.hpp"
+#include "plants/remus100/reduced_pitch_model.hpp"
+#include "plants/remus100/surfaces.hpp"
 
 namespace {
 
-using afsmc::remus::ReducedPitchModel;
+using afsmc::plants::remus100::ReducedPitchModel;
 
 TEST(ReducedPitchModel, FinSignAndStructure) {
   const ReducedPitchModel model({}, 1.54);
@@ -34,7 +34,7 @@ PitchRun fly(double fin_limit_deg, double duration) {
   namespace odeint = boost::numeric::odeint;
   const ReducedPitchModel model({}, 1.54);
   const double k1 = 0.15, k2 = 1.0, z_d = 10.0, Ts = 0.01;
-  const afsmc::LinearSurface surface = afsmc::pitch_surface(k1, k2, model.u0);
+  const afsmc::LinearSurface surface = afsmc::plants::remus100::pitch_surface(k1, k2, model.u0);
   afsmc::AfsmcParameters p;
   p.partition = afsmc::GaussianPartition::evenly_spaced(6, 1.0);
   p.b0.resize(6);
@@ -53,7 +53,8 @@ PitchRun fly(double fin_limit_deg, double duration) {
   PitchRun run;
   const int steps = static_cast<int>(duration / Ts);
   for (int k = 0; k < steps; ++k) {
-    const double s = surface(afsmc::pitch_errors(z_d, x[0], 0.0, x[1], 0.0, x[2]));
+    const double s =
+        surface(afsmc::plants::remus100::pitch_errors(z_d, x[0], 0.0, x[1], 0.0, x[2]));
     const double fin = afsmc::step(p, state, s, Ts).u;
     run.max_abs_fin = std::max(run.max_abs_fin, std::abs(fin));
     rk4.do_step([&](const ReducedPitchModel::State& y, ReducedPitchModel::State& dydt,

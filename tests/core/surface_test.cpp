@@ -11,7 +11,7 @@
 #include "afsmc/math/angle.hpp"
 #include "afsmc/surface/backstepping_surface.hpp"
 #include "afsmc/surface/hurwitz_surface.hpp"
-#include "afsmc/surface/remus_surfaces.hpp"
+#include "plants/remus100/surfaces.hpp"
 
 namespace {
 
@@ -68,7 +68,7 @@ TEST(BacksteppingSurface, ReproducesEquation80ExactlyForRandomGains) {
   std::uniform_real_distribution<double> gain(0.01, 5.0), speed(0.1, 3.0);
   for (int k = 0; k < 10000; ++k) {
     const double k1 = gain(rng), k2 = gain(rng), u0 = speed(rng);
-    const LinearSurface s = afsmc::pitch_surface(k1, k2, u0);
+    const LinearSurface s = afsmc::plants::remus100::pitch_surface(k1, k2, u0);
     ASSERT_EQ(s.order(), 3);
     // Eq. (80): s_p = q̃ + (k2 + k1·u0)·θ̃ − k1·k2·z̃ over [z̃, θ̃, q̃]
     ASSERT_EQ(s.coefficients[0], -k1 * k2);
@@ -78,7 +78,7 @@ TEST(BacksteppingSurface, ReproducesEquation80ExactlyForRandomGains) {
 }
 
 TEST(BacksteppingSurface, YawSurfaceIsEquation86) {
-  const LinearSurface s = afsmc::yaw_surface(0.7);
+  const LinearSurface s = afsmc::plants::remus100::yaw_surface(0.7);
   ASSERT_EQ(s.order(), 2);
   EXPECT_EQ(s.coefficients[0], 0.7);
   EXPECT_EQ(s.coefficients[1], 1.0);
@@ -137,25 +137,26 @@ TEST(BacksteppingSurface, RejectsBadChains) {
   EXPECT_THROW((void)afsmc::backstepping_surface(zero_link, gains), afsmc::ParameterError);
   EXPECT_THROW((void)afsmc::backstepping_surface(links, negative), afsmc::ParameterError);
   EXPECT_THROW((void)afsmc::backstepping_surface(links, one), afsmc::ParameterError);
-  EXPECT_THROW((void)afsmc::pitch_surface(0.1, 1.0, 0.0), afsmc::ParameterError);
-  EXPECT_THROW((void)afsmc::yaw_surface(std::nan("")), afsmc::ParameterError);
+  EXPECT_THROW((void)afsmc::plants::remus100::pitch_surface(0.1, 1.0, 0.0), afsmc::ParameterError);
+  EXPECT_THROW((void)afsmc::plants::remus100::yaw_surface(std::nan("")), afsmc::ParameterError);
 }
 
 TEST(RemusSurfaces, YawErrorWrapsHeading) {
-  const auto e = afsmc::yaw_errors(afsmc::deg2rad(170.0), afsmc::deg2rad(-170.0), 0.0, 0.0);
+  const auto e =
+      afsmc::plants::remus100::yaw_errors(afsmc::deg2rad(170.0), afsmc::deg2rad(-170.0), 0.0, 0.0);
   EXPECT_NEAR(afsmc::rad2deg(e[0]), -20.0, 1e-12);
-  const LinearSurface s = afsmc::yaw_surface(1.0);
+  const LinearSurface s = afsmc::plants::remus100::yaw_surface(1.0);
   EXPECT_NEAR(s(e), afsmc::deg2rad(-20.0), 1e-12);
 }
 
 TEST(RemusSurfaces, PitchSurfaceSteadyStateIsNoseDownWhenShallow) {
   // docs/design.md §3.1: s_p = 0 with q = 0 ⇒ θ = −k1·k2·z̃/(k2 + k1·u0) < 0 for z < z_d.
   const double k1 = 0.15, k2 = 1.0, u0 = 1.54;
-  const LinearSurface s = afsmc::pitch_surface(k1, k2, u0);
+  const LinearSurface s = afsmc::plants::remus100::pitch_surface(k1, k2, u0);
   const double z = 4.0, z_d = 10.0;
   const double theta = -k1 * k2 * (z_d - z) / (k2 + k1 * u0);
   EXPECT_LT(theta, 0.0);
-  EXPECT_NEAR(s(afsmc::pitch_errors(z_d, z, 0.0, theta, 0.0, 0.0)), 0.0, 1e-15);
+  EXPECT_NEAR(s(afsmc::plants::remus100::pitch_errors(z_d, z, 0.0, theta, 0.0, 0.0)), 0.0, 1e-15);
 }
 
 }  // namespace

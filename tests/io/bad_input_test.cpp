@@ -194,12 +194,12 @@ TEST(BadInput, AnOverrideThatIsNotTomlIsAnErrorExceptPlainTextForAStringKey) {
   const afsmc::Scenario s = afsmc::io::parse_scenario(
       "", "plain.toml", {"name=foo bar", "depth.controller=smc", "description=caf\xc3\xa9"});
   EXPECT_EQ(s.name, "foo bar");
-  EXPECT_EQ(s.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller, "smc");
+  EXPECT_EQ(s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller, "smc");
   EXPECT_EQ(s.description, "caf\xc3\xa9");
   // A TOML string keeps its quotes out, and a later override replaces the text of an earlier one.
   EXPECT_EQ(afsmc::io::parse_scenario("", "q.toml", {"name=\"a b\""}).name, "a b");
   EXPECT_EQ(afsmc::io::parse_scenario("", "q.toml", {"depth.k1=abc", "depth.k1=0.3"})
-                .config_of<afsmc::remus::Remus100Plant>()
+                .config_of<afsmc::plants::remus100::Remus100Plant>()
                 .depth.k1,
             0.3);
 }
@@ -247,7 +247,8 @@ TEST(BadInput, ALongListOverrideIsReadWhole) {
   const std::string o = "depth.reference.points_m=" + points(kPoints);
   const std::string base = "[depth.reference]\nkind = \"profile\"\n";
   const afsmc::io::ReadScenario r = afsmc::io::read_scenario(base, "profile.toml", {o});
-  const auto& p = r.scenario.config_of<afsmc::remus::Remus100Plant>().depth.reference.points;
+  const auto& p =
+      r.scenario.config_of<afsmc::plants::remus100::Remus100Plant>().depth.reference.points;
   ASSERT_EQ(p.size(), static_cast<std::size_t>(kPoints));
   EXPECT_EQ(p[12345], std::make_pair(12345.0, 12345 % 7 + 0.5));
   EXPECT_EQ(p.back(), std::make_pair(kPoints - 1.0, (kPoints - 1) % 7 + 0.5));
@@ -270,10 +271,10 @@ TEST(BadInput, AnErrorInALongOverrideNamesItShortenedAndTheElement) {
   // The same list in the file: the same points, read from the file.
   const std::string good = points(1000);
   EXPECT_EQ(afsmc::io::parse_scenario(base + "points_m = " + good + "\n", "file.toml")
-                .config_of<afsmc::remus::Remus100Plant>()
+                .config_of<afsmc::plants::remus100::Remus100Plant>()
                 .depth.reference.points,
             afsmc::io::parse_scenario(base, "profile.toml", {"depth.reference.points_m=" + good})
-                .config_of<afsmc::remus::Remus100Plant>()
+                .config_of<afsmc::plants::remus100::Remus100Plant>()
                 .depth.reference.points);
 }
 

@@ -76,8 +76,8 @@ TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
   for (const char* name : {"robust-nominal", "robust-disturbed"}) {
     const afsmc::Scenario s = afsmc::io::load_scenario(
         fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (std::string(name) + ".toml"), {});
-    const auto& depth = s.config_of<afsmc::remus::Remus100Plant>().depth.laws;
-    const auto& heading = s.config_of<afsmc::remus::Remus100Plant>().heading.laws;
+    const auto& depth = s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws;
+    const auto& heading = s.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws;
     EXPECT_EQ(depth.get<afsmc::SmcLaw>().boundary_layer,
               depth.get<afsmc::AfsmcLaw>().boundary_layer);
     EXPECT_EQ(heading.get<afsmc::SmcLaw>().boundary_layer,
@@ -167,7 +167,7 @@ TEST(Baselines, DepthPidDefaultsArePresterosGains) {
   for (const auto& [name, value] : reference_csv_values("controller"))
     controller[name] = std::stod(value);
   ASSERT_EQ(controller.size(), 3U);
-  const afsmc::remus::DepthConfig depth;
+  const afsmc::plants::remus100::DepthConfig depth;
   const auto& inner = depth.laws.get<afsmc::PidLaw>();
   const auto& outer = *depth.outer_loop("pid");
   EXPECT_EQ(inner.kp, controller.at("ctrl_pitch_Kp"));

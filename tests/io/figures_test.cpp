@@ -344,7 +344,8 @@ TEST(FigureScripts, TitlesCarryTheReferenceOfTheScenarioFlown) {
   EXPECT_EQ(o.references, (std::vector<std::string>{"25 m", "-45°"}));
   EXPECT_NEAR(
       o.fin_limit_rad,
-      read.scenario.config_of<afsmc::remus::Remus100Plant>().vehicle.fin_limit_deg * kPi / 180,
+      read.scenario.config_of<afsmc::plants::remus100::Remus100Plant>().vehicle.fin_limit_deg *
+          kPi / 180,
       1e-12);
   const auto scripts = figure_scripts(all_columns(), o);
   EXPECT_TRUE(contains(text_of(scripts, "depth"), "set title 'dive: depth z, reference 25 m'"));
@@ -359,12 +360,12 @@ TEST(FigureScripts, TitlesCarryTheReferenceOfTheScenarioFlown) {
   step.initial = 10;
   step.final = 25;
   step.time_s = 20;
-  EXPECT_EQ(afsmc::io::describe_reference(step, afsmc::remus::kDepthUnits),
+  EXPECT_EQ(afsmc::io::describe_reference(step, afsmc::plants::remus100::kDepthUnits),
             "step 10 → 25 m at t = 20 s");
   ReferenceConfig schedule;
   schedule.kind = ReferenceKind::schedule;
   schedule.points = {{20, 30}, {200, -45}};
-  EXPECT_EQ(afsmc::io::describe_reference(schedule, afsmc::remus::kHeadingUnits),
+  EXPECT_EQ(afsmc::io::describe_reference(schedule, afsmc::plants::remus100::kHeadingUnits),
             "schedule 0 → 30 → -45°");
 }
 

@@ -21,7 +21,7 @@ using afsmc::io::ScenarioError;
 TEST(ScenarioFile, EmptyFileGivesTheDocumentedDefaults) {
   const Scenario s = parse_scenario("", "empty.toml");
   EXPECT_EQ(s, Scenario{});
-  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  const auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   EXPECT_EQ(r.depth.laws.controller, "afsmc");
   EXPECT_EQ(r.heading.laws.get<AfsmcLaw>().alpha1, 9.0);  // Section 5.1: steering α1 = 9
   EXPECT_EQ(r.depth.laws.get<AfsmcLaw>().alpha1, 10.0);   // diving α1 = 10
@@ -69,10 +69,10 @@ deflection_deg = -2.5
   EXPECT_EQ(s.name, "test");
   EXPECT_EQ(s.simulation.duration_s, 50.0);
   EXPECT_EQ(s.simulation.seed, 7);
-  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  const auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   EXPECT_EQ(r.vehicle.phi0_deg, 5.0);
   ASSERT_EQ(r.vehicle.coefficients.size(), 2U);
-  EXPECT_EQ(r.current.model, afsmc::remus::CurrentModel::gauss_markov);
+  EXPECT_EQ(r.current.model, afsmc::plants::remus100::CurrentModel::gauss_markov);
   EXPECT_EQ(r.current.speed.maximum, 0.6);
   EXPECT_TRUE(r.current.direction_random);
   EXPECT_EQ(r.current.direction_process.initial, 45.0);  // starts at direction_deg
@@ -141,7 +141,7 @@ k_sigma = 0.125
 boundary_layer = 0.0
 )",
                                     "baselines.toml");
-  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  const auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   EXPECT_EQ(r.sensors.z_m, 0.02);
   EXPECT_EQ(r.depth.laws.controller, "pid");
   EXPECT_EQ(r.depth.outer_loop("pid")->gamma, -0.5);
@@ -163,7 +163,7 @@ boundary_layer = 0.0
     const std::string d = std::string("depth.controller=") + c;
     const std::string h = std::string("heading.controller=") + c;
     EXPECT_EQ(parse_scenario("", "set.toml", {d, h})
-                  .config_of<afsmc::remus::Remus100Plant>()
+                  .config_of<afsmc::plants::remus100::Remus100Plant>()
                   .depth.laws.controller,
               c);
   }
@@ -174,7 +174,7 @@ TEST(ScenarioFile, SetOverridesApplyWithTheSameValidation) {
       parse_scenario("[depth]\nk1 = 0.2\n", "base.toml",
                      {"depth.k1=0.3", "depth.controller=smc", "heading.afsmc.b0=[0,0,0,0,0,0]",
                       "simulation.seed=42", "current.model=constant", "current.speed_mps=0.25"});
-  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  const auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   EXPECT_EQ(r.depth.k1, 0.3);
   EXPECT_EQ(r.depth.laws.controller, "smc");
   EXPECT_EQ(r.heading.laws.get<AfsmcLaw>().b0, std::vector<double>(6, 0.0));

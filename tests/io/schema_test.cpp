@@ -175,7 +175,7 @@ start_s = 5
 final_deg = -30
 )",
                                                "refs.toml");
-  const auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  const auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   EXPECT_EQ(r.depth.reference.kind, afsmc::ReferenceKind::schedule);
   ASSERT_EQ(r.depth.reference.points.size(), 2U);
   EXPECT_EQ(r.depth.reference.points[1].second, 25.0);

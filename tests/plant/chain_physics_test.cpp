@@ -1,4 +1,4 @@
-// Physics oracles for the three benchmark plants (include/afsmc/benchmarks/ball_beam.hpp,
+// Physics oracles for the three benchmark plants (plants/ball_beam/ball_beam.hpp,
 // cart_pole.hpp, tora.hpp): each plant's dynamics() against closed forms written here from first
 // principles, independent of the header's code:
 //   1. the mechanical energy T + V (from the mechanism's geometry) is conserved with no input and
@@ -25,20 +25,20 @@
 #include <random>
 #include <vector>
 
-#include "afsmc/benchmarks/ball_beam.hpp"
-#include "afsmc/benchmarks/cart_pole.hpp"
-#include "afsmc/benchmarks/tora.hpp"
 #include "afsmc/math/dual.hpp"
+#include "plants/ball_beam/ball_beam.hpp"
+#include "plants/cart_pole/cart_pole.hpp"
+#include "plants/tora/tora.hpp"
 
 namespace {
 
 using afsmc::Dual;
-using afsmc::benchmarks::BallBeam;
-using afsmc::benchmarks::BallBeamParameters;
-using afsmc::benchmarks::CartPole;
-using afsmc::benchmarks::CartPoleParameters;
-using afsmc::benchmarks::Tora;
-using afsmc::benchmarks::ToraParameters;
+using afsmc::plants::ball_beam::BallBeam;
+using afsmc::plants::ball_beam::BallBeamParameters;
+using afsmc::plants::cart_pole::CartPole;
+using afsmc::plants::cart_pole::CartPoleParameters;
+using afsmc::plants::tora::Tora;
+using afsmc::plants::tora::ToraParameters;
 using State = Eigen::Matrix<double, 4, 1>;
 using Matrix4 = Eigen::Matrix<double, 4, 4>;
 using Pair = std::array<double, 2>;

@@ -8,15 +8,15 @@
 #include <sstream>
 #include <string>
 
-#include "afsmc/plant/remus100_coefficients.hpp"
+#include "plants/remus100/remus100_coefficients.hpp"
 #include "reference_csv.hpp"
 
 namespace {
 
 TEST(Remus100Coefficients, HeaderMatchesReferenceCsv) {
   const auto csv = reference_csv_values();
-  const afsmc::remus::Remus100Coefficients c;
-  for (const auto& field : afsmc::remus::kRemus100Fields) {
+  const afsmc::plants::remus100::Remus100Coefficients c;
+  for (const auto& field : afsmc::plants::remus100::kRemus100Fields) {
     const auto it = csv.find(std::string(field.name));
     ASSERT_NE(it, csv.end()) << field.name << " is not in the CSV";
     EXPECT_EQ(c.*field.member, std::stod(it->second)) << field.name;
@@ -28,14 +28,14 @@ TEST(Remus100Coefficients, EveryCsvCoefficientIsInTheHeader) {
   EXPECT_GE(coefficients.size(), 40U);
   for (const auto& [name, value] : coefficients) {
     bool found = false;
-    for (const auto& field : afsmc::remus::kRemus100Fields)
+    for (const auto& field : afsmc::plants::remus100::kRemus100Fields)
       found |= field.name == name;
     EXPECT_TRUE(found) << name;
   }
 }
 
 TEST(Remus100Coefficients, CanonicalChoicesOfTheReferenceReadme) {
-  const afsmc::remus::Remus100Coefficients c;
+  const afsmc::plants::remus100::Remus100Coefficients c;
   EXPECT_EQ(c.B, 306.0);    // Table 2.3, not Table A.1's 308 N
   EXPECT_EQ(c.Yuv, -28.6);  // as printed, not the component sum −38.24
   EXPECT_EQ(c.Zww, -131.0);

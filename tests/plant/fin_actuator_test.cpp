@@ -1,5 +1,5 @@
 // Fin actuators (fin_actuator.hpp): amplitude limit, rate limit, exact first-order lag.
-#include "afsmc/plant/fin_actuator.hpp"
+#include "plants/remus100/fin_actuator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,19 +13,19 @@
 
 namespace {
 
-using afsmc::remus::FinActuator;
-using afsmc::remus::FinActuatorParameters;
-using afsmc::remus::FinVector;
+using afsmc::plants::remus100::FinActuator;
+using afsmc::plants::remus100::FinActuatorParameters;
+using afsmc::plants::remus100::FinVector;
 
 TEST(FinActuator, DefaultLimitIsTheCsvValue) {
-  EXPECT_DOUBLE_EQ(afsmc::remus::kPresteroFinLimit,
+  EXPECT_DOUBLE_EQ(afsmc::plants::remus100::kPresteroFinLimit,
                    afsmc::deg2rad(plant_test::reference_value("delta_max")));
-  EXPECT_EQ(FinActuatorParameters{}.amplitude_limit, afsmc::remus::kPresteroFinLimit);
+  EXPECT_EQ(FinActuatorParameters{}.amplitude_limit, afsmc::plants::remus100::kPresteroFinLimit);
 }
 
 TEST(FinActuator, WithoutDynamicsTheActualIsTheClippedCommand) {
   FinActuator fins;
-  const double limit = afsmc::remus::kPresteroFinLimit;
+  const double limit = afsmc::plants::remus100::kPresteroFinLimit;
   EXPECT_EQ(fins.advance(FinVector(0.1, -0.05), 0.01), FinVector(0.1, -0.05));
   EXPECT_EQ(fins.advance(FinVector(1.0, -1.0), 0.01), FinVector(limit, -limit));
   EXPECT_EQ(fins.commanded(), FinVector(1.0, -1.0));  // the command stays observable
@@ -96,7 +96,7 @@ TEST(FinActuator, ZeroStepOnlyRecordsTheCommand) {
   EXPECT_EQ(fins.advance(FinVector(0.2, 0.2), 0.0), FinVector(0.05, 0.0));
   EXPECT_EQ(fins.commanded(), FinVector(0.2, 0.2));
   fins.reset(FinVector(1.0, -0.01));
-  EXPECT_EQ(fins.actual(), FinVector(afsmc::remus::kPresteroFinLimit, -0.01));
+  EXPECT_EQ(fins.actual(), FinVector(afsmc::plants::remus100::kPresteroFinLimit, -0.01));
 }
 
 TEST(FinActuator, RejectsBadParameters) {

@@ -10,14 +10,14 @@
 
 #include "afsmc/disturbance/gauss_markov.hpp"
 #include "afsmc/disturbance/ocean_current.hpp"
-#include "afsmc/plant/fin_actuator.hpp"
-#include "afsmc/plant/remus100.hpp"
 #include "allocation_counter.hpp"
+#include "plants/remus100/fin_actuator.hpp"
+#include "plants/remus100/remus100.hpp"
 
 namespace {
 
-using afsmc::remus::FinVector;
-using afsmc::remus::State;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::State;
 
 void* volatile g_sink = nullptr;  // keeps the probe allocation from being optimized away
 
@@ -31,11 +31,11 @@ TEST(PlantNoAllocation, CounterWorks) {
 
 TEST(PlantNoAllocation, DerivativeRk4StepActuatorAndCurrent) {
   namespace odeint = boost::numeric::odeint;
-  const afsmc::remus::Remus100 plant({}, 2.0);
-  afsmc::remus::FinActuatorParameters fin_parameters;
+  const afsmc::plants::remus100::Remus100 plant({}, 2.0);
+  afsmc::plants::remus100::FinActuatorParameters fin_parameters;
   fin_parameters.rate_limit = 0.5;
   fin_parameters.time_constant = 0.1;
-  afsmc::remus::FinActuator fins(fin_parameters);
+  afsmc::plants::remus100::FinActuator fins(fin_parameters);
   afsmc::GaussMarkovCurrent model;
   model.speed = afsmc::GaussMarkovParameters::with_stationary_std(0.1, 0.05, 0.3);
   model.horizontal_angle = afsmc::GaussMarkovParameters::with_stationary_std(0.05, 0.2, 1.0);

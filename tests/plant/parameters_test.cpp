@@ -7,25 +7,25 @@
 #include <string>
 #include <string_view>
 
-#include "afsmc/plant/remus100.hpp"
-#include "afsmc/plant/remus100_parameters.hpp"
+#include "plants/remus100/remus100.hpp"
+#include "plants/remus100/remus100_parameters.hpp"
 
 namespace {
 
-using afsmc::remus::FinVector;
-using afsmc::remus::Remus100;
-using afsmc::remus::Remus100Coefficients;
-using afsmc::remus::State;
-using afsmc::remus::StateIndex;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::Remus100;
+using afsmc::plants::remus100::Remus100Coefficients;
+using afsmc::plants::remus100::State;
+using afsmc::plants::remus100::StateIndex;
 
 TEST(CoefficientOverride, EveryFieldIsReachableByName) {
-  for (const auto& field : afsmc::remus::kRemus100Fields) {
+  for (const auto& field : afsmc::plants::remus100::kRemus100Fields) {
     Remus100Coefficients c;
     const double original = c.*(field.member);
-    EXPECT_EQ(afsmc::remus::get_coefficient(c, field.name), original) << field.name;
-    afsmc::remus::set_coefficient(c, field.name, original + 1.25);
+    EXPECT_EQ(afsmc::plants::remus100::get_coefficient(c, field.name), original) << field.name;
+    afsmc::plants::remus100::set_coefficient(c, field.name, original + 1.25);
     EXPECT_EQ(c.*(field.member), original + 1.25) << field.name;
-    EXPECT_EQ(afsmc::remus::find_coefficient(field.name), &field);
+    EXPECT_EQ(afsmc::plants::remus100::find_coefficient(field.name), &field);
   }
 }
 
@@ -35,13 +35,13 @@ TEST(CoefficientOverride, ChangesTheDerivative) {
   x[StateIndex::w] = 0.1;
   const State nominal = Remus100().derivative(x, FinVector::Zero());
   Remus100Coefficients c;
-  afsmc::remus::set_coefficient(c, "Muw", 0.0);  // no Munk moment
+  afsmc::plants::remus100::set_coefficient(c, "Muw", 0.0);  // no Munk moment
   const State changed = Remus100(c).derivative(x, FinVector::Zero());
   EXPECT_NE(changed[StateIndex::q], nominal[StateIndex::q]);
   EXPECT_LT(changed[StateIndex::q], nominal[StateIndex::q]);  // Muw·u·w > 0 was pitching it up
   // The buoyancy: B = 308 N (Table A.1) rises faster than the canonical 306 N.
   Remus100Coefficients buoyant;
-  afsmc::remus::set_coefficient(buoyant, "B", 308.0);
+  afsmc::plants::remus100::set_coefficient(buoyant, "B", 308.0);
   EXPECT_LT(Remus100(buoyant).derivative(x, FinVector::Zero())[StateIndex::w],
             nominal[StateIndex::w]);
 }
@@ -49,7 +49,7 @@ TEST(CoefficientOverride, ChangesTheDerivative) {
 TEST(CoefficientOverride, UnknownNameIsRejectedWithASuggestion) {
   Remus100Coefficients c;
   try {
-    afsmc::remus::set_coefficient(c, "Zuud", 1.0);
+    afsmc::plants::remus100::set_coefficient(c, "Zuud", 1.0);
     ADD_FAILURE() << "an unknown coefficient was accepted";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "Zuud");
@@ -58,13 +58,13 @@ TEST(CoefficientOverride, UnknownNameIsRejectedWithASuggestion) {
     EXPECT_NE(message.find("did you mean \"Zuuds\""), std::string::npos) << message;
   }
   try {
-    (void)afsmc::remus::get_coefficient(c, "xuu");  // names are case-sensitive
+    (void)afsmc::plants::remus100::get_coefficient(c, "xuu");  // names are case-sensitive
     ADD_FAILURE() << "a wrongly cased coefficient was accepted";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean \"Xuu\""), std::string::npos) << e.what();
   }
   try {
-    afsmc::remus::set_coefficient(c, "propeller_thrust_newtons", 1.0);
+    afsmc::plants::remus100::set_coefficient(c, "propeller_thrust_newtons", 1.0);
     ADD_FAILURE() << "an unknown coefficient was accepted";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "propeller_thrust_newtons");
@@ -76,7 +76,7 @@ TEST(CoefficientOverride, UnknownNameIsRejectedWithASuggestion) {
 TEST(CoefficientOverride, NonFiniteValueIsRejected) {
   Remus100Coefficients c;
   try {
-    afsmc::remus::set_coefficient(c, "Xprop", std::nan(""));
+    afsmc::plants::remus100::set_coefficient(c, "Xprop", std::nan(""));
     ADD_FAILURE() << "NaN was accepted";
   } catch (const afsmc::ParameterError& e) {
     EXPECT_EQ(e.parameter(), "Xprop");

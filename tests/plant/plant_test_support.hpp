@@ -12,15 +12,15 @@
 #include <string>
 
 #include "afsmc/math/angle.hpp"
-#include "afsmc/plant/fin_actuator.hpp"
-#include "afsmc/plant/remus100.hpp"
+#include "plants/remus100/fin_actuator.hpp"
+#include "plants/remus100/remus100.hpp"
 
 namespace plant_test {
 
-using afsmc::remus::FinVector;
-using afsmc::remus::Remus100;
-using afsmc::remus::State;
-using afsmc::remus::StateIndex;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::Remus100;
+using afsmc::plants::remus100::State;
+using afsmc::plants::remus100::StateIndex;
 
 using Rk4 = boost::numeric::odeint::runge_kutta4<State, double, State, double,
                                                  boost::numeric::odeint::vector_space_algebra>;
@@ -37,7 +37,7 @@ inline void rk4_step(Rk4& rk4, const Remus100& plant, State& x, const FinVector&
 //! down, +δr → r < 0), clipped to Prestero's 13.6°. Not a project controller: it only makes the
 //! open-loop-unstable plant settle so that steady states can be observed.
 inline FinVector pd_autopilot(const State& x, double heading = 0.0) {
-  const double limit = afsmc::remus::kPresteroFinLimit;
+  const double limit = afsmc::plants::remus100::kPresteroFinLimit;
   const double ds = 3.0 * x[StateIndex::theta] + 2.0 * x[StateIndex::q];
   const double dr = 3.0 * afsmc::ssa(x[StateIndex::psi] - heading) + 2.0 * x[StateIndex::r];
   return {std::clamp(ds, -limit, limit), std::clamp(dr, -limit, limit)};

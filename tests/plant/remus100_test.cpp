@@ -1,6 +1,6 @@
 // The REMUS 100 6-DOF plant (Prestero 2001; docs/plant.md): mass matrix, straight running,
 // roll offset, fin signs, linearization and open-loop instability, fin factor, current.
-#include "afsmc/plant/remus100.hpp"
+#include "plants/remus100/remus100.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,13 +20,13 @@
 
 namespace {
 
-using afsmc::remus::FinVector;
-using afsmc::remus::Matrix6d;
-using afsmc::remus::Remus100;
-using afsmc::remus::Remus100Coefficients;
-using afsmc::remus::State;
-using afsmc::remus::StateIndex;
-using afsmc::remus::Vector6d;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::Matrix6d;
+using afsmc::plants::remus100::Remus100;
+using afsmc::plants::remus100::Remus100Coefficients;
+using afsmc::plants::remus100::State;
+using afsmc::plants::remus100::StateIndex;
+using afsmc::plants::remus100::Vector6d;
 using plant_test::Rk4;
 
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
@@ -81,7 +81,7 @@ TEST(Remus100, MassMatrixIsSymmetricPositiveDefiniteAndInvertedOnce) {
 //! the CG, I_o − m·S(r_g)ᵀS(r_g), stays positive: M_RB ≻ 0).
 Remus100Coefficients rigid_body_only(double xg, double yg, double zg) {
   Remus100Coefficients c;
-  for (const auto& field : afsmc::remus::kRemus100Fields) {
+  for (const auto& field : afsmc::plants::remus100::kRemus100Fields) {
     const std::string_view n = field.name;
     if (n != "m" && n != "Ixx" && n != "Iyy" && n != "Izz" && n != "rho" && n != "g") {
       c.*(field.member) = 0.0;
@@ -447,8 +447,9 @@ TEST(Remus100Current, DynamicsDependOnTheRelativeVelocityOnly) {
   const Eigen::Matrix3d rotation = afsmc::rotation_ned_from_body(Eigen::Vector3d(x.tail<3>()));
   State drifting = x;
   drifting.head<3>() = rotation.transpose() * current;  // ν_r = [0 0 0 p q r]
-  EXPECT_LT(afsmc::remus::relative_velocity(drifting, current).head<3>().cwiseAbs().maxCoeff(),
-            1e-16);
+  EXPECT_LT(
+      afsmc::plants::remus100::relative_velocity(drifting, current).head<3>().cwiseAbs().maxCoeff(),
+      1e-16);
   const State still = plant.derivative(x, FinVector(0.1, 0.1));
   const State carried = plant.derivative(drifting, FinVector(0.1, 0.1), current);
   // ν̇ = ν̇_r − ω × v_c,body; the kinematics add the current to the position rate.
@@ -475,11 +476,11 @@ TEST(Remus100Current, ConstantCurrentCarriesTheVehicle) {
     plant_test::rk4_step(rk4_still, plant, still, fins_still, Eigen::Vector3d::Zero(), k * h, h);
     plant_test::rk4_step(rk4_carried, plant, carried, fins_carried, current, k * h, h);
   }
-  const Eigen::Vector3d ground_still = afsmc::remus::velocity_ned(still);
-  const Eigen::Vector3d ground_carried = afsmc::remus::velocity_ned(carried);
+  const Eigen::Vector3d ground_still = afsmc::plants::remus100::velocity_ned(still);
+  const Eigen::Vector3d ground_carried = afsmc::plants::remus100::velocity_ned(carried);
   std::printf("carried by the current: |v_ground - (v_ground,still + v_c)| = %.1e m/s\n",
               (ground_carried - (ground_still + current)).norm());
-  const Vector6d relative = afsmc::remus::relative_velocity(carried, current);
+  const Vector6d relative = afsmc::plants::remus100::relative_velocity(carried, current);
   const Eigen::Matrix3d rotation =
       afsmc::rotation_ned_from_body(Eigen::Vector3d(carried.tail<3>()));
   // Earth-frame velocity = water-relative velocity (rotated to NED) + current, within 1 % (an

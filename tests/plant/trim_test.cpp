@@ -1,6 +1,6 @@
 // Straight-and-level trim (trim.hpp): zero derivative at the solution, the closed-form special
 // cases, the canonical numbers (reported in docs/plant.md) and bounded iteration.
-#include "afsmc/plant/trim.hpp"
+#include "plants/remus100/trim.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,22 +8,22 @@
 #include <cstdio>
 
 #include "afsmc/math/angle.hpp"
-#include "afsmc/plant/fin_actuator.hpp"
-#include "afsmc/plant/remus100.hpp"
 #include "plant_test_support.hpp"
+#include "plants/remus100/fin_actuator.hpp"
+#include "plants/remus100/remus100.hpp"
 
 namespace {
 
 using afsmc::rad2deg;
-using afsmc::remus::FinIndex;
-using afsmc::remus::FinVector;
-using afsmc::remus::Remus100;
-using afsmc::remus::Remus100Coefficients;
-using afsmc::remus::solve_trim;
-using afsmc::remus::State;
-using afsmc::remus::StateIndex;
-using afsmc::remus::TrimOptions;
-using afsmc::remus::TrimResult;
+using afsmc::plants::remus100::FinIndex;
+using afsmc::plants::remus100::FinVector;
+using afsmc::plants::remus100::Remus100;
+using afsmc::plants::remus100::Remus100Coefficients;
+using afsmc::plants::remus100::solve_trim;
+using afsmc::plants::remus100::State;
+using afsmc::plants::remus100::StateIndex;
+using afsmc::plants::remus100::TrimOptions;
+using afsmc::plants::remus100::TrimResult;
 
 void expect_zero_derivative(const Remus100& plant, const TrimResult& trim) {
   ASSERT_TRUE(trim.converged) << "residual " << trim.residual;
@@ -53,8 +53,9 @@ TEST(Trim, CanonicalVehicleNeedsALargeSternPlaneAngle) {
   EXPECT_LT(theta, 0.0);
   EXPECT_LT(w, 0.0);
   EXPECT_LT(ds, 0.0);
-  EXPECT_GT(std::abs(ds), 0.5 * afsmc::remus::kPresteroFinLimit);  // over half the range …
-  EXPECT_LT(std::abs(ds), afsmc::remus::kPresteroFinLimit);        // … but within it
+  EXPECT_GT(std::abs(ds),
+            0.5 * afsmc::plants::remus100::kPresteroFinLimit);          // over half the range …
+  EXPECT_LT(std::abs(ds), afsmc::plants::remus100::kPresteroFinLimit);  // … but within it
   EXPECT_NEAR(theta, std::atan2(w, u), afsmc::deg2rad(0.1));  // flight path ≈ level (φ ≠ 0)
   EXPECT_LT(u, std::sqrt(3.86 / 1.62));                       // the angle of attack costs speed
   EXPECT_NEAR(rad2deg(phi), -5.3, 0.2);                       // the propeller torque's roll

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "afsmc/make_run.hpp"
-#include "afsmc/remus/assemble.hpp"
+#include "plants/remus100/assemble.hpp"
 #include "remus_scenarios.hpp"
 
 namespace {
@@ -241,8 +241,10 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   s.simulation.duration_s = 2.0;
   s.simulation.control_period_s = 0.05;
   s.simulation.log_period_s = 0.05;
-  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
-  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg = 3.0;
+  s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "fixed";
+  s.config_of<afsmc::plants::remus100::Remus100Plant>()
+      .depth.laws.get<afsmc::FixedLaw>()
+      .deflection_deg = 3.0;
   auto sim = afsmc::make_run(s);
   (void)sim->record();
   sim->run();
@@ -260,26 +262,29 @@ TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {
   // RK4 accuracy (the command sequence itself is the same to first order).
   Scenario coarse;
   coarse.simulation.duration_s = 20.0;
-  coarse.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
-  coarse.config_of<afsmc::remus::Remus100Plant>().heading.laws.controller = "fixed";
-  coarse.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg =
-      2.0;
+  coarse.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "fixed";
+  coarse.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws.controller = "fixed";
+  coarse.config_of<afsmc::plants::remus100::Remus100Plant>()
+      .depth.laws.get<afsmc::FixedLaw>()
+      .deflection_deg = 2.0;
   Scenario fine = coarse;
   fine.simulation.step_s = 0.0025;
-  auto a =
-      afsmc::remus::make_loop(coarse.config_of<afsmc::remus::Remus100Plant>(), coarse.simulation);
-  auto b = afsmc::remus::make_loop(fine.config_of<afsmc::remus::Remus100Plant>(), fine.simulation);
+  auto a = afsmc::plants::remus100::make_loop(
+      coarse.config_of<afsmc::plants::remus100::Remus100Plant>(), coarse.simulation);
+  auto b = afsmc::plants::remus100::make_loop(
+      fine.config_of<afsmc::plants::remus100::Remus100Plant>(), fine.simulation);
   (void)a.record();
   a.run();
   (void)b.record();
   b.run();
-  EXPECT_NEAR(a.state()[afsmc::remus::StateIndex::z], b.state()[afsmc::remus::StateIndex::z], 1e-6);
+  EXPECT_NEAR(a.state()[afsmc::plants::remus100::StateIndex::z],
+              b.state()[afsmc::plants::remus100::StateIndex::z], 1e-6);
 }
 
 TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   Scenario s;
   s.simulation.duration_s = 200.0;
-  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   r.depth.laws.controller = "fixed";
   r.heading.laws.controller = "fixed";
   r.depth.laws.get<afsmc::FixedLaw>().deflection_deg = 13.0;
@@ -305,25 +310,28 @@ std::string rejected_key(const Scenario& s) {
 
 TEST(RemusLoop, RejectsWhatTheCoreRejectsNamingTheScenarioKey) {
   Scenario s;
-  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::AfsmcLaw>().alpha1 = -1.0;
+  s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.get<afsmc::AfsmcLaw>().alpha1 =
+      -1.0;
   EXPECT_EQ(rejected_key(s), "depth.afsmc.alpha1");
   Scenario t;
-  t.config_of<afsmc::remus::Remus100Plant>().vehicle.coefficients = {{"Zuud", 1.0}};
+  t.config_of<afsmc::plants::remus100::Remus100Plant>().vehicle.coefficients = {{"Zuud", 1.0}};
   EXPECT_EQ(rejected_key(t), "vehicle.coefficients.Zuud");
   Scenario u;
-  u.config_of<afsmc::remus::Remus100Plant>().depth.surface_u0_mps = 0.0;
+  u.config_of<afsmc::plants::remus100::Remus100Plant>().depth.surface_u0_mps = 0.0;
   EXPECT_EQ(rejected_key(u), "depth.surface_u0_mps");
   Scenario v;
-  v.config_of<afsmc::remus::Remus100Plant>().heading.laws.get<afsmc::PidLaw>().td_s = -1.0;
-  v.config_of<afsmc::remus::Remus100Plant>().heading.laws.controller = "pid";
+  v.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws.get<afsmc::PidLaw>().td_s =
+      -1.0;
+  v.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws.controller = "pid";
   EXPECT_EQ(rejected_key(v), "heading.pid.td_s");
   Scenario w;
-  w.config_of<afsmc::remus::Remus100Plant>().vehicle.fin_rate_limit_deg_s = -1.0;
+  w.config_of<afsmc::plants::remus100::Remus100Plant>().vehicle.fin_rate_limit_deg_s = -1.0;
   EXPECT_EQ(rejected_key(w), "vehicle.fin_rate_limit_deg_s");
   Scenario x;
-  x.config_of<afsmc::remus::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().deflection_deg =
-      20.0;
-  x.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "fixed";
+  x.config_of<afsmc::plants::remus100::Remus100Plant>()
+      .depth.laws.get<afsmc::FixedLaw>()
+      .deflection_deg = 20.0;
+  x.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "fixed";
   EXPECT_EQ(rejected_key(x), "depth.fixed.deflection_deg");
   Scenario y;
   y.simulation.log_period_s = 0.015;
@@ -332,7 +340,7 @@ TEST(RemusLoop, RejectsWhatTheCoreRejectsNamingTheScenarioKey) {
 
 TEST(RemusLoop, AnUnknownNameIsAnErrorInTheCppApiToo) {
   Scenario s;
-  s.config_of<afsmc::remus::Remus100Plant>().depth.laws.controller = "afsmx";
+  s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "afsmx";
   try {
     (void)afsmc::make_run(s);
     FAIL() << "a misspelt controller flew";
@@ -341,21 +349,21 @@ TEST(RemusLoop, AnUnknownNameIsAnErrorInTheCppApiToo) {
     EXPECT_NE(std::string(e.what()).find("did you mean \"afsmc\""), std::string::npos) << e.what();
   }
   Scenario t;
-  t.config_of<afsmc::remus::Remus100Plant>().current.model =
-      static_cast<afsmc::remus::CurrentModel>(7);  // not an enumerator
+  t.config_of<afsmc::plants::remus100::Remus100Plant>().current.model =
+      static_cast<afsmc::plants::remus100::CurrentModel>(7);  // not an enumerator
   EXPECT_EQ(rejected_key(t), "current.model");
 }
 
 TEST(RemusLoop, DepthIntegralRemovesTheSteadyError) {
   Scenario paper;
-  auto& p = paper.config_of<afsmc::remus::Remus100Plant>();
+  auto& p = paper.config_of<afsmc::plants::remus100::Remus100Plant>();
   p.vehicle.phi0_deg = 5.0;
   for (auto* laws : {&p.depth.laws, &p.heading.laws}) {
     laws->get<afsmc::AfsmcLaw>().boundary_layer = 0.05;
     laws->get<afsmc::AfsmcLaw>().freeze_on_saturation = true;
   }
   Scenario integral = paper;
-  integral.config_of<afsmc::remus::Remus100Plant>().depth.integral_gain = 0.02;
+  integral.config_of<afsmc::plants::remus100::Remus100Plant>().depth.integral_gain = 0.02;
   auto a = afsmc::make_run(paper), b = afsmc::make_run(integral);
   (void)a->record();
   a->run();

@@ -1,21 +1,21 @@
 // Sensor noise: seeded Gaussian white noise on what the autopilots measure, from streams apart
 // from the ocean current's; the log and the metrics keep the true state.
-#include "afsmc/remus/sensor_noise.hpp"
+#include "plants/remus100/sensor_noise.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "afsmc/make_run.hpp"
-#include "afsmc/remus/assemble.hpp"
+#include "plants/remus100/assemble.hpp"
 #include "remus_scenarios.hpp"
 
 namespace {
 
 using afsmc::Scenario;
-using afsmc::remus::Measurement;
-using afsmc::remus::SensorNoise;
-using afsmc::remus::SensorNoiseParameters;
+using afsmc::plants::remus100::Measurement;
+using afsmc::plants::remus100::SensorNoise;
+using afsmc::plants::remus100::SensorNoiseParameters;
 
 const Measurement kTruth{10.0, -0.05, 0.01, 0.5, -0.02};
 
@@ -76,7 +76,7 @@ TEST(SensorNoise, RejectsNegativeOrNanDeviations) {
 Scenario disturbed_with(const char* depth, const char* heading) {
   Scenario s = afsmc::test::disturbed(30.0);
   s.simulation.log_period_s = s.simulation.control_period_s;
-  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   r.current.direction_random = true;
   r.current.direction_process = {0.02, 2.0, 120.0, 120.0, 90.0, 150.0};
   r.depth.laws.controller = depth;
@@ -85,7 +85,7 @@ Scenario disturbed_with(const char* depth, const char* heading) {
 }
 
 Scenario noisy(Scenario s) {
-  s.config_of<afsmc::remus::Remus100Plant>().sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
+  s.config_of<afsmc::plants::remus100::Remus100Plant>().sensors = {0.02, 0.1, 0.2, 0.1, 0.2};
   return s;
 }
 
@@ -128,7 +128,8 @@ TEST(RemusNoise, SameSeedSameRunAndTheCurrentIsUntouched) {
 // over each control period (log period = Ts), equals the simulator's.
 TEST(RemusNoise, MetricsAndLogUseTheTrueState) {
   const Scenario s = noisy(disturbed_with("pid", "pid"));
-  auto sim = afsmc::remus::make_loop(s.config_of<afsmc::remus::Remus100Plant>(), s.simulation);
+  auto sim = afsmc::plants::remus100::make_loop(
+      s.config_of<afsmc::plants::remus100::Remus100Plant>(), s.simulation);
   (void)sim.record();
   sim.run();
   const auto z = sim.trajectory().column("z");
@@ -138,7 +139,7 @@ TEST(RemusNoise, MetricsAndLogUseTheTrueState) {
     iae += std::abs(10.0 - zi) * Ts;
   EXPECT_NEAR(sim.metrics(0).iae, iae, 1e-9 * iae);
   // The log's last row is the final (true) state.
-  EXPECT_EQ(z.back(), sim.state()[afsmc::remus::StateIndex::z]);
+  EXPECT_EQ(z.back(), sim.state()[afsmc::plants::remus100::StateIndex::z]);
 }
 
 }  // namespace

@@ -9,10 +9,10 @@ namespace afsmc::test {
 [[nodiscard]] inline Scenario disturbed(double duration_s) {
   Scenario s;
   s.simulation.duration_s = duration_s;
-  auto& r = s.config_of<afsmc::remus::Remus100Plant>();
+  auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   r.vehicle.phi0_deg = 5.0;
   r.vehicle.fin_coefficient_factor = 2.0;
-  r.current.model = remus::CurrentModel::gauss_markov;
+  r.current.model = plants::remus100::CurrentModel::gauss_markov;
   r.current.speed = {0.05, 0.03, 0.3, 0.3, 0.0, 0.6};
   r.current.direction_deg = 120.0;
   return s;

@@ -10,7 +10,7 @@ namespace afsmc {
 //! The project's one anti-windup: an integral that advances by forward Euler, is not advanced
 //! while the output it feeds is saturated in the direction the increment would push it
 //! (conditional integration), and is clamped to [lo, hi] (clamping). The two depth outer loops
-//! (remus/depth_outer_loop.hpp) use it, with clamping or with conditional integration.
+//! (plants/remus100/depth_outer_loop.hpp) use it, with clamping or with conditional integration.
 struct ConditionalIntegrator {
   double value = 0;                                      //!< the integral
   double lo = -std::numeric_limits<double>::infinity();  //!< clamp of the value

@@ -1,0 +1,189 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "afsmc/parameter_error.hpp"
+#include "afsmc/sim/loop_timing.hpp"
+#include "afsmc/sim/run.hpp"
+#include "afsmc/sim/sampled_loop.hpp"
+#include "plants/remus100/autopilot.hpp"
+#include "plants/remus100/config.hpp"
+#include "plants/remus100/remus100_parameters.hpp"
+#include "plants/remus100/vehicle.hpp"
+
+//! Assembling a REMUS run from its configuration: the edge where scenario values (degrees, key
+//! names) become the plant, the autopilot and the reference signals (SI, radians). Every error
+//! is a ParameterError naming the scenario key at fault ("depth.afsmc.alpha1",
+//! "vehicle.coefficients.Zuuds", "current.mu0").
+namespace afsmc::plants::remus100 {
+
+using RemusLoop = sim::SampledLoop<Vehicle, Autopilot>;
+
+namespace detail {
+
+inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
+  return {p.mu0,
+          scale * p.noise_intensity,
+          scale * p.mean,
+          scale * p.initial,
+          scale * p.minimum,
+          scale * p.maximum};
+}
+
+}  // namespace detail
+
+//! The vehicle's coefficients: the canonical set with the [vehicle.coefficients] overrides. The
+//! controllers' nominal models use them too; only fin_coefficient_factor is the plant's alone.
+[[nodiscard]] inline Remus100Coefficients coefficients(const VehicleConfig& v) {
+  return renamed("vehicle.coefficients", {}, [&] {
+    Remus100Coefficients c;
+    for (const auto& [name, value] : v.coefficients)
+      set_coefficient(c, name, value);
+    return c;
+  });
+}
+
+[[nodiscard]] inline OceanCurrentModel current_model(const CurrentConfig& c) {
+  return renamed(
+      "current",
+      {{"speed.noise_intensity", "noise_intensity_mps"},
+       {"speed.mean", "mean_mps"},
+       {"speed.initial", "initial_mps"},
+       {"speed.minimum", "min_mps"},
+       {"speed.maximum", "max_mps"},
+       {"speed.mu0", "mu0"},
+       {"speed", "speed_mps"},
+       {"horizontal_angle.noise_intensity", "direction_process.noise_intensity_deg"},
+       {"horizontal_angle.mean", "direction_process.mean_deg"},
+       {"horizontal_angle.initial", "direction_process.initial_deg"},
+       {"horizontal_angle.minimum", "direction_process.min_deg"},
+       {"horizontal_angle.maximum", "direction_process.max_deg"},
+       {"horizontal_angle.mu0", "direction_process.mu0"},
+       {"horizontal_angle", "direction_deg"},
+       {"vertical_angle", "vertical_angle_deg"}},
+      [&]() -> OceanCurrentModel {
+        OceanCurrentModel m = NoCurrent{};
+        if (c.model == CurrentModel::constant) {
+          m = ConstantCurrent{c.speed_mps, deg2rad(c.direction_deg), deg2rad(c.vertical_angle_deg)};
+        } else if (c.model == CurrentModel::gauss_markov) {
+          GaussMarkovCurrent g;
+          g.speed = detail::process(c.speed, 1.0);
+          g.horizontal_angle =
+              c.direction_random ? CurrentAngle(detail::process(c.direction_process, deg2rad(1.0)))
+                                 : CurrentAngle(deg2rad(c.direction_deg));
+          g.vertical_angle = deg2rad(c.vertical_angle_deg);
+          m = g;
+        } else if (c.model != CurrentModel::none)
+          throw ParameterError("=current.model", "not a current model");
+        validate(m);
+        return m;
+      });
+}
+
+//! The vehicle at its initial state, from `vehicle`, `current` and `sensors` (random processes
+//! seeded with `seed`).
+[[nodiscard]] inline Vehicle make_vehicle(const RemusConfig& c, std::uint64_t seed) {
+  const VehicleConfig& v = c.vehicle;
+  const Remus100Coefficients coefficients_ = coefficients(v);
+  Remus100 dynamics = [&] {
+    try {
+      return Remus100(coefficients_, v.fin_coefficient_factor);
+    } catch (const ParameterError& e) {
+      const std::string& p = e.parameter();
+      throw ParameterError(p == "fin_coefficient_factor" ? "vehicle.fin_coefficient_factor"
+                           : p == "mass_matrix"          ? "vehicle.coefficients"
+                                                         : "vehicle.coefficients." + p,
+                           e.message());
+    }
+  }();
+  FinActuator fins =
+      renamed("vehicle",
+              {{"amplitude_limit", "fin_limit_deg"},
+               {"rate_limit", "fin_rate_limit_deg_s"},
+               {"time_constant", "fin_time_constant_s"}},
+              [&] {
+                return FinActuator({deg2rad(v.fin_limit_deg), deg2rad(v.fin_rate_limit_deg_s),
+                                    v.fin_time_constant_s});
+              });
+  OceanCurrent current(current_model(c.current), seed);
+  const SensorsConfig& n = c.sensors;
+  SensorNoise sensors =
+      renamed("sensors",
+              {{"z", "z_m"},
+               {"theta", "theta_deg"},
+               {"q", "q_deg_s"},
+               {"psi", "psi_deg"},
+               {"r", "r_deg_s"}},
+              [&] {
+                return SensorNoise({n.z_m, deg2rad(n.theta_deg), deg2rad(n.q_deg_s),
+                                    deg2rad(n.psi_deg), deg2rad(n.r_deg_s)},
+                                   seed);
+              });
+  State x0;
+  x0 << v.u0_mps, v.v0_mps, v.w0_mps, deg2rad(v.p0_deg_s), deg2rad(v.q0_deg_s), deg2rad(v.r0_deg_s),
+      v.x0_m, v.y0_m, v.z0_m, deg2rad(v.phi0_deg), deg2rad(v.theta0_deg), deg2rad(v.psi0_deg);
+  return {dynamics, fins, current, sensors, x0};
+}
+
+//! The depth and heading autopilot, on the nominal coefficients (fin factor 1).
+[[nodiscard]] inline Autopilot make_autopilot(const RemusConfig& c) {
+  const Remus100Coefficients nominal = coefficients(c.vehicle);
+  const double limit = deg2rad(c.vehicle.fin_limit_deg);
+  // A law's actuator limit is the fin limit; the nominal models' u0 is the surface's.
+  const std::initializer_list<std::pair<std::string_view, std::string_view>> depth_keys{
+      {"u0", "surface_u0_mps"}, {"mass matrix", "=vehicle.coefficients"}};
+  DepthChannel depth = renamed("depth", depth_keys, [&] {
+    try {
+      return DepthChannel(c.depth, nominal, limit);
+    } catch (const ParameterError& e) {
+      if (e.parameter().ends_with(".u_max"))
+        throw ParameterError("=vehicle.fin_limit_deg", e.message());
+      throw;
+    }
+  });
+  HeadingChannel heading =
+      renamed("heading",
+              {{"u0", "=depth.surface_u0_mps"},
+               {"mass matrix", "=vehicle.coefficients"},
+               {"nomoto", "=vehicle.coefficients"}},
+              [&] {
+                try {
+                  return HeadingChannel(c.heading, nominal, c.depth.surface_u0_mps, limit);
+                } catch (const ParameterError& e) {
+                  if (e.parameter().ends_with(".u_max"))
+                    throw ParameterError("=vehicle.fin_limit_deg", e.message());
+                  throw;
+                }
+              });
+  return {std::move(depth), std::move(heading)};
+}
+
+//! The depth and heading references as signals (SI, radians).
+[[nodiscard]] inline RemusLoop::References references(const RemusConfig& c) {
+  return {renamed("depth.reference", {}, [&] { return to_signal(c.depth.reference, kDepthUnits); }),
+          renamed("heading.reference", {},
+                  [&] { return to_signal(c.heading.reference, kHeadingUnits); })};
+}
+
+//! The whole run, ready to fly.
+[[nodiscard]] inline RemusLoop make_loop(const RemusConfig& c, const sim::SimulationConfig& s) {
+  const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
+  return {make_vehicle(c, static_cast<std::uint64_t>(s.seed)), make_autopilot(c), references(c),
+          timing};
+}
+
+//! The run: the loop, judged by the [acceptance] table. Throws ParameterError naming the key at
+//! fault.
+[[nodiscard]] inline std::unique_ptr<sim::Run> make_run(const RemusConfig& c,
+                                                        const sim::SimulationConfig& s) {
+  const AcceptanceConfig& a = c.acceptance;
+  return std::make_unique<sim::LoopRun<Vehicle, Autopilot>>(
+      make_loop(c, s),
+      sim::AcceptanceSpec{{a.depth_tolerance_m, a.heading_tolerance_deg}, a.settle_s, {}});
+}
+
+}  // namespace afsmc::plants::remus100

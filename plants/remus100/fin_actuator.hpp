@@ -1,0 +1,93 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "afsmc/math/angle.hpp"
+#include "afsmc/parameter_error.hpp"
+#include "plants/remus100/remus100.hpp"
+
+namespace afsmc::plants::remus100 {
+
+//! Prestero's fin limit, 13.6° [rad] (CSV delta_max; thesis Tab. 2.2/A.5). Fossen's REMUS models
+//! use 15° or 20°: a scenario may choose.
+inline constexpr double kPresteroFinLimit = deg2rad(13.6);
+
+//! Servo model of both fin pairs (stern planes and rudders share it): first-order lag, then rate
+//! limit, then amplitude limit.
+struct FinActuatorParameters {
+  double amplitude_limit = kPresteroFinLimit;  //!< |δ| ≤ δ_max > 0 [rad] (+inf = none)
+  double rate_limit = 0.0;                     //!< |δ̇| ≤ this ≥ 0 [rad/s]; 0 or +inf = none
+  double time_constant = 0.0;  //!< lag τ ≥ 0 [s], τ·δ̇ + δ = δ_cmd; 0 = none
+
+  //! Throws ParameterError naming the offending parameter.
+  void validate() const {
+    require(!std::isnan(amplitude_limit) && amplitude_limit > 0.0, "amplitude_limit",
+            "must be > 0 (or +inf)");
+    require(!std::isnan(rate_limit) && rate_limit >= 0.0, "rate_limit",
+            "must be >= 0 (0 or +inf: no rate limit)");
+    require_non_negative(time_constant, "time_constant");
+  }
+};
+
+//! The fin actuators: parameters plus their state, the actual deflections δ = [δs, δr] [rad]
+//! that the plant sees. advance(command, h) moves them over one integration step h with the
+//! command held: the lag is discretized exactly (δ ← δ + (1 − e^(−h/τ))·(δ_cmd − δ)), the change
+//! is then limited to ±rate·h and the result clipped to ±δ_max. Without lag and rate limit the
+//! actual deflection is the clipped command, without delay. A value type; allocation-free.
+class FinActuator {
+ public:
+  //! Throws ParameterError for invalid parameters or an initial deflection beyond the limit.
+  explicit FinActuator(const FinActuatorParameters& parameters = {},
+                       const FinVector& initial = FinVector::Zero())
+      : parameters_(parameters), commanded_(initial), actual_(initial) {
+    parameters_.validate();
+    require(initial.allFinite(), "initial", "fin deflections must be finite");
+    require(initial.cwiseAbs().maxCoeff() <= parameters_.amplitude_limit, "initial",
+            "fin deflection beyond amplitude_limit");
+  }
+
+  //! One step of h ≥ 0 [s] toward `command` [rad] (held over the step); returns actual(). A step
+  //! h ≤ 0 records the command and leaves the deflections unchanged.
+  const FinVector& advance(const FinVector& command, double h) noexcept {
+    commanded_ = command;
+    if (!(h > 0.0)) return actual_;
+    const double tau = parameters_.time_constant;
+    if (tau > 0.0 && h != cached_h_) {
+      lag_gain_ = -std::expm1(-h / tau);  // 1 − e^(−h/τ)
+      cached_h_ = h;
+    }
+    const double rate = parameters_.rate_limit;
+    const bool rate_limited = rate > 0.0 && std::isfinite(rate);
+    const double max_change = rate * h;
+    const double limit = parameters_.amplitude_limit;
+    for (Eigen::Index i = 0; i < actual_.size(); ++i) {
+      double next = tau > 0.0 ? actual_[i] + lag_gain_ * (command[i] - actual_[i]) : command[i];
+      if (rate_limited) next = actual_[i] + std::clamp(next - actual_[i], -max_change, max_change);
+      actual_[i] = std::clamp(next, -limit, limit);
+    }
+    return actual_;
+  }
+
+  //! Sets the deflections [rad] (clipped to the limit), e.g. to a trim; the command too.
+  void reset(const FinVector& deflection) noexcept {
+    const double limit = parameters_.amplitude_limit;
+    actual_ = deflection.cwiseMax(-limit).cwiseMin(limit);
+    commanded_ = deflection;
+  }
+
+  //! The last command δ_cmd = [δs, δr] [rad] (unclipped).
+  [[nodiscard]] const FinVector& commanded() const noexcept { return commanded_; }
+  //! The actual deflections δ = [δs, δr] [rad], |δ| ≤ δ_max.
+  [[nodiscard]] const FinVector& actual() const noexcept { return actual_; }
+  [[nodiscard]] const FinActuatorParameters& parameters() const noexcept { return parameters_; }
+
+ private:
+  FinActuatorParameters parameters_;
+  FinVector commanded_;
+  FinVector actual_;
+  double cached_h_ = -1.0;
+  double lag_gain_ = 1.0;
+};
+
+}  // namespace afsmc::plants::remus100
