@@ -39,8 +39,6 @@
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
 #include "campaign_command.hpp"
-#include "plants/remus100/assemble.hpp"
-#include "plants/remus100/trim.hpp"
 #include "print_error.hpp"
 #include "process_group.hpp"
 #include "stop_signals.hpp"
@@ -258,38 +256,32 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
   return md;
 }
 
+//! The trim of the scenario's plant (its optional hook `trim`), or a message at `plant`.
 void print_trim(const io::ReadScenario& read) {
-  const auto* remus = std::get_if<plants::remus100::RemusConfig>(&read.scenario.config);
-  if (remus == nullptr)
+  std::vector<std::string_view> with_trim;
+  for (const PlantId id : kPlantIds)
+    Plants::visit(static_cast<std::size_t>(id), [&](auto plant) {
+      if constexpr (requires { decltype(plant)::trim; }) with_trim.push_back(kPlants.name(id));
+    });
+  const std::optional<std::string> report =
+      Plants::visit(read.scenario.config.index(), [&](auto plant) -> std::optional<std::string> {
+        using P = decltype(plant);
+        if constexpr (requires { P::trim; }) {
+          try {
+            return P::trim(std::get<typename P::Config>(read.scenario.config));
+          } catch (const ParameterError& e) {
+            throw read.sources.error(e.parameter(), e.message());
+          }
+        } else {
+          return std::nullopt;
+        }
+      });
+  if (!report)
     throw read.sources.error(
-        "plant", fmt::format("is \"{}\": afsmc trim solves the REMUS 100's straight-and-level "
-                             "trim; this plant has none to solve (its equilibrium is its "
-                             "reference): fly it with afsmc run",
-                             kPlants.name(read.scenario.plant)));
-  const plants::remus100::RemusConfig& c = *remus;
-  std::unique_ptr<plants::remus100::Remus100> plant;
-  try {
-    plant = std::make_unique<plants::remus100::Remus100>(plants::remus100::coefficients(c.vehicle),
-                                                         c.vehicle.fin_coefficient_factor);
-  } catch (const ParameterError& e) {
-    const std::string& p = e.parameter();
-    throw read.sources.error(p.starts_with("vehicle.") ? p : "vehicle.coefficients." + p,
-                             e.message());
-  }
-  const auto t = plants::remus100::solve_trim(*plant);
-  using I = plants::remus100::StateIndex;
-  const auto& x = t.state;
-  std::printf("straight-and-level trim (%s after %d Newton iterations, residual %.1e)\n",
-              t.converged ? "converged" : "NOT converged", t.iterations, t.residual);
-  std::printf("  u     = %8.4f m/s\n  v     = %8.4f m/s\n  w     = %8.4f m/s\n", x[I::u], x[I::v],
-              x[I::w]);
-  std::printf("  phi   = %8.3f deg\n  theta = %8.3f deg\n", rad2deg(x[I::phi]),
-              rad2deg(x[I::theta]));
-  const double limit = c.vehicle.fin_limit_deg;
-  const double ds = rad2deg(t.fins[0]), dr = rad2deg(t.fins[1]);
-  std::printf("  delta_s = %8.3f deg (%.0f %% of the %.1f deg limit)\n", ds,
-              100.0 * std::abs(ds) / limit, limit);
-  std::printf("  delta_r = %8.3f deg (%.0f %% of the limit)\n", dr, 100.0 * std::abs(dr) / limit);
+        "plant", fmt::format("is \"{}\": it has no trim to solve (its equilibrium is its "
+                             "reference; afsmc trim solves that of {}): fly it with afsmc run",
+                             kPlants.name(read.scenario.plant), fmt::join(with_trim, ", ")));
+  std::fputs(report->c_str(), stdout);
 }
 
 // The overrides that fly `spec` ("pid": every channel with pid; "smc/integral_smc": the first

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "afsmc/plant_list.hpp"
@@ -18,6 +19,9 @@ struct Remus100Plant {
   [[nodiscard]] static ChannelReferences references(const Config& c) {
     return {{c.depth.reference, kDepthUnits}, {c.heading.reference, kHeadingUnits}};
   }
+  //! Its straight-and-level trim in words (`afsmc trim`: trim_report.hpp; defined in run.cpp).
+  //! An optional hook of a plant: `afsmc trim` on a plant without one says so.
+  [[nodiscard]] static std::string trim(const Config& c);
   //! The run (assemble.hpp's make_run); defined in run.cpp, the one translation unit that
   //! compiles the REMUS's loop.
   [[nodiscard]] static std::unique_ptr<sim::Run> make_run(const Config& c,

@@ -57,7 +57,7 @@ add_test(NAME cli.list_plants
          COMMAND bash -c "test \"$($0 schema --list-plants | tr '\\n' ' ')\" = 'remus100 ball_beam cart_pole tora '"
                  $<TARGET_FILE:afsmc>)
 add_test(NAME cli.trim_other_plant
-         COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": afsmc trim solves the REMUS 100" $<TARGET_FILE:afsmc> trim
+         COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": it has no trim to solve .*afsmc trim solves that of remus100" $<TARGET_FILE:afsmc> trim
                  ${PROJECT_SOURCE_DIR}/scenarios/ball-beam.toml)
 add_test(NAME cli.compare_unknown_controller
          COMMAND ${expect} 2 "--controllers afsmx: --controllers: 'afsmx' for the depth channel: \"afsmx\" is not one of.*did you mean \"afsmc\"" $<TARGET_FILE:afsmc> compare

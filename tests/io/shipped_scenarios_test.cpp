@@ -54,6 +54,22 @@ std::map<std::string, double> summary(const afsmc::sim::Run& sim) {
   return m;
 }
 
+//! The shipped scenarios, scenarios/NAME.toml, by NAME in order: every one is a case.
+std::vector<std::string> shipped_scenarios() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(AFSMC_SOURCE_DIR) / "scenarios"))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+//! A test name for scenario NAME: '-' as '_'.
+std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+}
+
 class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
@@ -117,29 +133,15 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
   EXPECT_TRUE(acceptance.passed()) << held;
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, ShippedScenarios,
-                         ::testing::Values("paper-nominal", "paper-disturbed", "robust-nominal",
-                                           "robust-disturbed", "depth-profile", "servo-rate",
-                                           "servo-lag", "ball-beam", "ball-beam-model-error",
-                                           "cart-pole", "cart-pole-model-error", "tora",
-                                           "tora-model-error"),
-                         [](const auto& param_info) {
-                           std::string n = param_info.param;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarios, ::testing::ValuesIn(shipped_scenarios()),
+                         case_name);
 
 TEST(ShippedScenarios, EveryScenarioFileIsCovered) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(AFSMC_SOURCE_DIR) / "scenarios")) {
-    if (e.path().extension() != ".toml") continue;
-    EXPECT_TRUE(fs::exists(fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" /
-                           (e.path().stem().string() + ".txt")))
-        << e.path() << " has no stored summary";
-    ++n;
-  }
-  EXPECT_GE(n, 4);
+  const std::vector<std::string> names = shipped_scenarios();
+  for (const std::string& name : names)
+    EXPECT_TRUE(fs::exists(fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" / (name + ".txt")))
+        << "scenarios/" << name << ".toml has no stored summary";
+  EXPECT_GE(names.size(), 13U);  // the 13 of 2026-12-22: a directory read wrong fails
 }
 
 }  // namespace
@@ -181,6 +183,28 @@ namespace {
 // at every logged state of the shipped run, is the one the scenario's AFSMC flies with (Eq. (32)).
 class ChainDirection : public ::testing::TestWithParam<std::string> {};
 
+//! The shipped scenarios of chain plants (a nominal_chain to evaluate the direction on).
+std::vector<std::string> chain_scenarios() {
+  std::vector<std::string> names;
+  for (const std::string& name : shipped_scenarios()) {
+    try {
+      const afsmc::Scenario s =
+          afsmc::io::load_scenario(fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (name + ".toml"));
+      if (std::visit(
+              [](const auto& c) {
+                return requires {
+                  nominal_chain(c);
+                };
+              },
+              s.config))
+        names.push_back(name);
+    } catch (const std::exception&) {
+      names.push_back(name);  // a scenario that does not read fails its case, not the listing
+    }
+  }
+  return names;
+}
+
 TEST_P(ChainDirection, HoldsOverTheFlownStates) {
   const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (GetParam() + ".toml");
   const afsmc::Scenario scenario = afsmc::io::load_scenario(file);
@@ -219,13 +243,10 @@ TEST_P(ChainDirection, HoldsOverTheFlownStates) {
       scenario.config);
 }
 
-INSTANTIATE_TEST_SUITE_P(Benchmarks, ChainDirection,
-                         ::testing::Values("ball-beam", "ball-beam-model-error", "cart-pole",
-                                           "cart-pole-model-error", "tora", "tora-model-error"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Chains, ChainDirection, ::testing::ValuesIn(chain_scenarios()), case_name);
+
+TEST(ChainDirection, EveryChainPlantHasAShippedScenario) {
+  EXPECT_GE(chain_scenarios().size(), 6U);  // ball and beam, cart–pole, TORA, each twice
+}
 
 }  // namespace
