@@ -33,6 +33,7 @@
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/comparison.hpp"
+#include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/figures.hpp"
 #include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/run_outputs.hpp"
@@ -284,64 +285,14 @@ void print_trim(const io::ReadScenario& read) {
   std::fputs(report->c_str(), stdout);
 }
 
-// The overrides that fly `spec` ("pid": every channel with pid; "smc/integral_smc": the first
-// channel smc, the second integral_smc), checked by reading the scenario with them: a law that
-// is empty or unknown is blamed on --controllers, not on an override the user never typed.
+// The overrides that fly `spec` on the channels of the scenario file (io::controller_overrides).
 std::vector<std::string> controller_overrides(const fs::path& file,
                                               const std::vector<std::string>& sets,
                                               const std::string& spec,
                                               const std::vector<std::string>& channels) {
-  std::vector<std::string> laws = io::split(spec, '/');
-  if (laws.size() == 1) laws.resize(channels.size(), laws.front());
-  const auto error = [&](const std::string& what) {
-    return io::ScenarioError("--controllers " + spec, 0, 0, "--controllers", what);
-  };
-  if (laws.size() != channels.size())
-    throw error(fmt::format("names {} controllers for {} channels ({})", laws.size(),
-                            channels.size(), fmt::join(channels, ", ")));
-  std::vector<std::string> overrides;
-  for (std::size_t c = 0; c < channels.size(); ++c) {
-    if (laws[c].empty())
-      throw error(fmt::format("no controller for the {} channel (channel {} of {})", channels[c],
-                              c + 1, channels.size()));
-    overrides.push_back(channels[c] + ".controller=" + laws[c]);
-  }
-  std::vector<std::string> all = sets;
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  try {
-    (void)io::read_scenario_file(file, all);
-  } catch (const io::ScenarioError& e) {
-    for (std::size_t c = 0; c < channels.size(); ++c)
-      if (e.key() == channels[c] + ".controller")
-        throw error(fmt::format("'{}' for the {} channel: {}", laws[c], channels[c], e.message()));
-    throw;
-  }
-  return overrides;
-}
-
-// The controller specs of --controllers "afsmc,smc,smc/pid": none empty, none twice (each names
-// a folder of the outputs).
-std::vector<std::string> controller_specs(const std::string& list) {
-  std::vector<std::string> specs = io::split(list, ',');
-  if (std::all_of(specs.begin(), specs.end(), [](const std::string& s) { return s.empty(); }))
-    throw io::ScenarioError("--controllers " + list, 0, 0, "--controllers",
-                            "name at least one controller, e.g. afsmc,smc,pid");
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    if (specs[i].empty())
-      throw io::ScenarioError(
-          "--controllers " + list, 0, 0, "--controllers",
-          fmt::format("controller {} of {} is empty; name one per comma, e.g. afsmc,smc,pid", i + 1,
-                      specs.size()));
-    for (std::size_t j = 0; j < i; ++j)
-      if (io::safe_folder_name(specs[j], "controller") ==
-          io::safe_folder_name(specs[i], "controller"))
-        throw io::ScenarioError(
-            "--controllers " + list, 0, 0, "--controllers",
-            specs[i] == specs[j]
-                ? fmt::format("'{}' is named twice; name each controller once", specs[i])
-                : fmt::format("'{}' and '{}' would write the same folder", specs[j], specs[i]));
-  }
-  return specs;
+  return io::controller_overrides(
+      [&](const std::vector<std::string>& o) { return io::read_scenario_file(file, o); }, sets,
+      spec, channels);
 }
 
 // A comparison read and assembled, before anything is written: every controller's scenario
@@ -357,7 +308,7 @@ struct PreparedComparison {
 PreparedComparison prepare_comparison(const fs::path& file, const std::vector<std::string>& sets,
                                       const std::string& list) {
   PreparedComparison p;
-  p.specs = controller_specs(list);
+  p.specs = io::controller_specs(list);
   const io::ReadScenario base = io::read_scenario_file(file, sets);
   std::vector<std::string> channels;
   {
@@ -385,6 +336,7 @@ std::pair<std::vector<RunSummary>, std::string> compare(PreparedComparison p, co
                                                         io::FigureRenderer* figures) {
   std::vector<RunSummary> runs;
   std::vector<io::ComparisonEntry> entries;
+  std::vector<io::DisturbanceRecord> met;
   for (std::size_t i = 0; i < p.specs.size(); ++i) {
     const std::string folder = io::safe_folder_name(p.specs[i], "controller");
     runs.push_back(
@@ -392,9 +344,8 @@ std::pair<std::vector<RunSummary>, std::string> compare(PreparedComparison p, co
     const RunSummary& r = runs.back();
     entries.push_back(
         {p.specs[i], r.dir, sim::to_string(r.status.code), r.metrics, r.acceptance, r.channels});
-    if (runs.size() > 1 && runs.front().rows == r.rows && runs.front().disturbance != r.disturbance)
-      throw std::runtime_error(
-          "the disturbance differs between controllers: the comparison is void");
+    met.push_back({p.specs[i], r.rows, r.disturbance});
+    io::check_same_disturbance(met);
   }
   io::write_file_atomically(out / "comparison.csv", io::comparison_csv(entries));
   io::write_file_atomically(out / "comparison.json", io::comparison_json(p.scenario_name, entries));
@@ -619,7 +570,7 @@ int run_command_line(int argc, char** argv) {
         for (std::size_t c = 0; c < r->channel_count(); ++c)
           channels.push_back(r->channel(c).name);
       }
-      for (const std::string& spec : controller_specs(sweep_controllers)) {
+      for (const std::string& spec : io::controller_specs(sweep_controllers)) {
         io::CampaignOptions o = sweep_options;
         for (std::string& override_ :
              controller_overrides(sweep_options.scenario_file, sweep_options.sets, spec, channels))

@@ -474,38 +474,23 @@ class Comparison:
 
 
 def _controller_specs(controllers: Any) -> list[str]:
-    """The specs of ``"afsmc,smc,smc/pid"`` (or a list of them), checked as ``afsmc compare``
-    checks ``--controllers``: at least one, none empty, none twice."""
-    specs = controllers.split(",") if isinstance(controllers, str) else list(controllers)
-    for s in specs:
-        if not isinstance(s, str):
-            raise TypeError(f"a controller spec is a str such as 'smc' or 'smc/pid', got {s!r}")
-    if not any(specs):
-        raise ValueError("name at least one controller, e.g. ['afsmc', 'smc', 'pid']")
-    for i, s in enumerate(specs):
-        if not s:
-            raise ValueError(f"controller {i + 1} of {len(specs)} is empty; name one per entry, "
-                             "e.g. ['afsmc', 'smc', 'pid']")
-        if s in specs[:i]:
-            raise ValueError(f"'{s}' is named twice; name each controller once")
-    return specs
+    """The specs of ``"afsmc,smc,smc/pid"`` (or a list of them), checked by ``afsmc compare``'s
+    own check of ``--controllers`` (ScenarioError, a ValueError): at least one, none empty, none
+    twice."""
+    if not isinstance(controllers, str):
+        controllers = list(controllers)
+        for s in controllers:
+            if not isinstance(s, str):
+                raise TypeError(f"a controller spec is a str such as 'smc' or 'smc/pid', got {s!r}")
+    return _afsmc.controller_specs(controllers)
 
 
 def _check_same_disturbance(results: Mapping[str, "Result"]) -> None:
-    """Raises when two runs of a comparison of the same length met different disturbances
-    (the plant's disturbance columns, e.g. the ocean current, bit for bit): the comparison
-    would be void, as ``afsmc compare`` says."""
-    first = None
-    for spec, r in results.items():
-        if first is None:
-            first = (spec, r)
-            continue
-        if r.trajectory.rows != first[1].trajectory.rows:
-            continue  # a run that ended early (diverged) met a shorter disturbance
-        for c in r._handle.disturbance_columns:
-            if r.trajectory[c].tobytes() != first[1].trajectory[c].tobytes():
-                raise RuntimeError(f"the disturbance ({c}) differs between {first[0]!r} and "
-                                   f"{spec!r}: the comparison is void")
+    """Raises RuntimeError when two runs of a comparison of the same length met different
+    disturbances (the digest of the plant's disturbance columns, e.g. the ocean current): the
+    comparison would be void. ``afsmc compare``'s own check."""
+    _afsmc.check_same_disturbance(
+        [(spec, *r._handle.disturbance_digest) for spec, r in results.items()])
 
 
 def compare(scenario: Union[Scenario, str, PathLike], controllers: Any = ("afsmc", "smc"),
@@ -521,20 +506,8 @@ def compare(scenario: Union[Scenario, str, PathLike], controllers: Any = ("afsmc
         scenario = scenario.with_overrides(overrides)
     specs = _controller_specs(controllers)
     channels = _afsmc.channel_names(scenario._handle)
-    per_spec = {}
-    for spec in specs:
-        laws = spec.split("/")
-        if len(laws) == 1:
-            laws = laws * len(channels)
-        if len(laws) != len(channels):
-            raise ValueError(f"{spec}: names {len(laws)} controllers for {len(channels)} channels "
-                             f"({', '.join(channels)})")
-        for c, law in enumerate(laws):
-            if not law:
-                raise ValueError(f"{spec}: no controller for the {channels[c]} channel "
-                                 f"(channel {c + 1} of {len(channels)})")
-        per_spec[spec] = scenario.with_overrides(
-            [f"{c}.controller={law}" for c, law in zip(channels, laws)])
+    per_spec = {spec: scenario.with_overrides(_afsmc.controller_overrides(
+        scenario._text, scenario._source, scenario._overrides, spec, channels)) for spec in specs}
     results = {spec: run(s) for spec, s in per_spec.items()}
     _check_same_disturbance(results)
     return Comparison(channels, results)

@@ -32,6 +32,8 @@
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/campaign_summary.hpp"
+#include "afsmc_io/column_digest.hpp"
+#include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "plants/remus100/remus100.hpp"
@@ -646,6 +648,41 @@ PYBIND11_MODULE(_afsmc, m) {
       },
       py::arg("scenario").none(false));
   m.def("read_scenario", &read_text, py::arg("text"), py::arg("source"), py::arg("overrides"));
+  // compare: the CLI's checks (io/comparison_plan.hpp), one implementation.
+  m.def(
+      "controller_specs",
+      [](const py::object& controllers) {
+        if (py::isinstance<py::str>(controllers))
+          return afsmc::io::controller_specs(controllers.cast<std::string>());
+        const auto specs = controllers.cast<std::vector<std::string>>();
+        std::string shown;
+        for (const std::string& spec : specs)
+          shown += (shown.empty() ? "" : ",") + spec;
+        return afsmc::io::controller_specs(specs, shown);
+      },
+      py::arg("controllers"));
+  m.def(
+      "controller_overrides",
+      [](const std::string& text, const std::string& source,
+         const std::vector<std::string>& overrides, const std::string& spec,
+         const std::vector<std::string>& channels) {
+        return afsmc::io::controller_overrides(
+            [&](const std::vector<std::string>& o) {
+              return afsmc::io::read_scenario(text, source, o);
+            },
+            overrides, spec, channels);
+      },
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("spec"),
+      py::arg("channels"));
+  m.def(
+      "check_same_disturbance",
+      [](const std::vector<std::tuple<std::string, std::int64_t, std::uint64_t>>& runs) {
+        std::vector<afsmc::io::DisturbanceRecord> records;
+        for (const auto& [spec, rows, digest] : runs)
+          records.push_back({spec, rows, digest});
+        afsmc::io::check_same_disturbance(records);
+      },
+      py::arg("runs"));
   m.def("read_scenario_file", &read_path, py::arg("path"), py::arg("overrides"));
 
   py::class_<RunHandle, std::shared_ptr<RunHandle>>(m, "RunHandle")
@@ -653,6 +690,26 @@ PYBIND11_MODULE(_afsmc, m) {
                              [](const RunHandle& r) {
                                const auto c = r.run->columns();
                                return std::vector<std::string>(c.begin(), c.end());
+                             })
+      .def_property_readonly("disturbance_digest",
+                             [](const RunHandle& r) {
+                               // io::ColumnDigest over the recorded rows, as the CLI's run
+                               // computes it while it flies.
+                               const auto c = r.run->disturbance_columns();
+                               afsmc::io::ColumnDigest digest({c.begin(), c.end()});
+                               const afsmc::Trajectory& t = r.run->trajectory();
+                               const auto names = r.run->columns();
+                               digest.header(names);
+                               std::vector<std::span<const double>> columns;
+                               for (const std::string& name : names)
+                                 columns.push_back(t.column(name));
+                               std::vector<double> row(names.size());
+                               for (std::size_t k = 0; k < t.rows(); ++k) {
+                                 for (std::size_t i = 0; i < names.size(); ++i)
+                                   row[i] = columns[i][k];
+                                 digest.row(row);
+                               }
+                               return std::pair{digest.rows(), digest.hash()};
                              })
       .def_property_readonly("disturbance_columns",
                              [](const RunHandle& r) {

@@ -282,7 +282,7 @@ def test_compare_flies_each_controller_as_the_cli_compare(tmp_path):
     assert rows["smc"]["cart_iae_m_s"] == c.results["smc"].metrics["cart"]["iae_m_s"]
     with pytest.raises(ValueError, match="names 2 controllers for 1 channels"):
         afsmc.compare(scenario, ["afsmc/smc"])
-    with pytest.raises(afsmc.ScenarioError, match="cart.controller"):
+    with pytest.raises(afsmc.ScenarioError, match="--controllers: .bogus. for the cart channel"):
         afsmc.compare(scenario, ["afsmc", "bogus"])
 
 

@@ -290,7 +290,7 @@ def test_numpy_scalars_are_override_values():
     ("afsmc,,smc", "controller 2 of 3 is empty"),
     (",", "name at least one controller"),
     ([], "name at least one controller"),
-    ("smc/", "smc/: no controller for the heading channel"),
+    ("smc/", "--controllers smc/: --controllers: no controller for the heading channel"),
 ])
 def test_compare_refuses_controllers_the_cli_refuses(controllers, message):
     with pytest.raises(ValueError, match=message):
