@@ -1,5 +1,5 @@
 // Every shipped scenario is a regression test: it is run and its metrics are compared with the
-// summary stored in tests/data/regression/NAME.txt (relative tolerance 1e-9, absolute 1e-12: the
+// summary stored in plants/PLANT/regression/NAME.txt (relative tolerance 1e-9, absolute 1e-12: the
 // same binary is bit-reproducible; the tolerance absorbs compiler differences between the Release
 // and the sanitizer builds). The paper and robust cases must also pass the acceptance of the
 // paper reproduction. Refresh one stored summary, after a deliberate change, with
@@ -70,6 +70,15 @@ std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
   return n;
 }
 
+//! Where the summary of scenarios/NAME.toml is stored: in its plant's folder,
+//! plants/PLANT/regression/NAME.txt.
+fs::path stored_summary(const std::string& name) {
+  const afsmc::Scenario s =
+      afsmc::io::load_scenario(fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (name + ".toml"));
+  return fs::path(AFSMC_SOURCE_DIR) / "plants" / std::string(afsmc::kPlants.name(s.plant)) /
+         "regression" / (name + ".txt");
+}
+
 class ShippedScenarios : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
@@ -80,8 +89,7 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
   ASSERT_EQ(sim->status().code, afsmc::sim::RunStatus::Code::finished) << sim->status().reason;
   const auto got = summary(*sim);
 
-  const fs::path stored =
-      fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" / (GetParam() + ".txt");
+  const fs::path stored = stored_summary(GetParam());
   std::map<std::string, double> want;
   if (std::ifstream in(stored); in.good()) {
     for (std::string line; std::getline(in, line);) {
@@ -139,8 +147,8 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarios, ::testing::ValuesIn(shipped_
 TEST(ShippedScenarios, EveryScenarioFileIsCovered) {
   const std::vector<std::string> names = shipped_scenarios();
   for (const std::string& name : names)
-    EXPECT_TRUE(fs::exists(fs::path(AFSMC_SOURCE_DIR) / "tests/data/regression" / (name + ".txt")))
-        << "scenarios/" << name << ".toml has no stored summary";
+    EXPECT_TRUE(fs::exists(stored_summary(name)))
+        << "scenarios/" << name << ".toml has no stored summary " << stored_summary(name);
   EXPECT_GE(names.size(), 13U);  // the 13 of 2026-12-22: a directory read wrong fails
 }
 
