@@ -754,11 +754,13 @@ std::vector<std::optional<FigureScript>> generic_figures(const SeriesPlan& plan,
 
 std::string describe_reference(const ReferenceConfig& r, const ReferenceUnits& units) {
   const bool degrees = units.value == "deg";
+  std::string unit(units.value);  // as printed: the key's "rad_s" is rad/s
+  std::replace(unit.begin(), unit.end(), '_', '/');
   const auto v = [&](double x) {
-    return degrees ? fmt::format("{}°", x) : fmt::format("{} {}", x, units.value);
+    return degrees ? fmt::format("{}°", x) : fmt::format("{} {}", x, unit);
   };
   const auto bare = [](double x) { return fmt::format("{}", x); };
-  const std::string rate_unit = degrees ? "°/s" : fmt::format("{}/s", units.value);
+  const std::string rate_unit = degrees ? "°/s" : fmt::format("{}/s", unit);
   switch (r.kind) {
     case ReferenceKind::constant:
       return v(r.value);

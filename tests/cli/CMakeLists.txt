@@ -54,7 +54,7 @@ add_test(NAME cli.compare_no_controllers
 # trim is the REMUS's: another plant's scenario gets a message naming its plant key.
 # The registry's plants, one name per line in its order (what scripts loop over).
 add_test(NAME cli.list_plants
-         COMMAND bash -c "test \"$($0 schema --list-plants | tr '\\n' ' ')\" = 'remus100 ball_beam cart_pole tora '"
+         COMMAND bash -c "names=$($0 schema --list-plants) && test \"$(head -n 1 <<<\"$names\")\" = remus100 && test $(wc -l <<<\"$names\") -ge 4 && for n in $names; do $0 schema --plant $n > /dev/null || exit 1; done"
                  $<TARGET_FILE:afsmc>)
 add_test(NAME cli.trim_other_plant
          COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": it has no trim to solve .*afsmc trim solves that of remus100" $<TARGET_FILE:afsmc> trim

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <concepts>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,8 +46,12 @@ class ChainPlant {
   using Measurement = std::array<double, N>;
   static constexpr std::size_t channel_count = 1;
 
+  //! Throws std::invalid_argument when the channel's output is not one of the state's columns.
   ChainPlant(B physics, State initial)
-      : physics_(std::move(physics)), channel_(physics_.channel()), initial_(std::move(initial)) {}
+      : physics_(std::move(physics)),
+        channel_(physics_.channel()),
+        output_(output_index(channel_)),
+        initial_(std::move(initial)) {}
 
   [[nodiscard]] State initial_state() const { return initial_; }
 
@@ -65,7 +70,10 @@ class ChainPlant {
   }
 
   [[nodiscard]] const sim::ChannelSpec& channel(std::size_t /*c*/) const { return channel_; }
-  [[nodiscard]] double output(const State& q, std::size_t /*c*/) const noexcept { return q[0]; }
+  //! The channel's output: the state's column that ChannelSpec::output names.
+  [[nodiscard]] double output(const State& q, std::size_t /*c*/) const noexcept {
+    return q[output_];
+  }
   [[nodiscard]] double actuator(std::size_t /*c*/) const noexcept { return actual_; }
   [[nodiscard]] const char* divergence(const State& q) const noexcept {
     return physics_.divergence(q);
@@ -98,8 +106,16 @@ class ChainPlant {
   [[nodiscard]] const B& physics() const noexcept { return physics_; }
 
  private:
+  static int output_index(const sim::ChannelSpec& channel) {
+    for (int i = 0; i < N; ++i)
+      if (channel.output == B::state_columns[i]) return i;
+    throw std::invalid_argument("chain plant: the channel's output '" + channel.output +
+                                "' is not a column of its state");
+  }
+
   B physics_;
   sim::ChannelSpec channel_;
+  int output_;
   State initial_;
   double actual_ = 0;
 };
