@@ -16,8 +16,8 @@
 //! with parameters and state that turns one sample (the sliding variable, the tracking error of
 //! the output it drives, the nominal model) into one command. The built-in laws are listed in
 //! laws/builtin_laws.hpp; a user's law satisfies the same concept and is registered at run time
-//! (laws/law_registry.hpp). Channels (e.g. plants/remus100/depth_channel.hpp) know their plant; laws do
-//! not.
+//! (laws/law_registry.hpp). Channels (e.g. plants/remus100/depth_channel.hpp) know their plant;
+//! laws do not.
 namespace afsmc {
 
 //! What a law needs from its channel.
