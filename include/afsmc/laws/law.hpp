@@ -10,6 +10,7 @@
 
 #include "afsmc/control/integral_smc_channel.hpp"
 #include "afsmc/control/smc_channel.hpp"
+#include "afsmc/report_sink.hpp"
 #include "afsmc/schema/schema.hpp"
 
 //! Channel laws: what a channel of an autopilot runs every control period. A law is a value type
@@ -80,23 +81,6 @@ struct LawContext {
   double u_max = std::numeric_limits<double>::infinity();  //!< actuator amplitude limit > 0
   //! d = sgn(∂ẍ/∂u) of the channel's nominal model (for laws that take it from the model).
   double direction = 1.0;
-};
-
-//! Where a law reports its parameters and final state (metrics.json): nested objects of named
-//! values. Implemented by the writers (io); not a hot path.
-class ReportSink {
- public:
-  ReportSink() = default;
-  ReportSink(const ReportSink&) = delete;
-  ReportSink& operator=(const ReportSink&) = delete;
-  virtual ~ReportSink() = default;
-  virtual void number(std::string_view key, double value) = 0;
-  virtual void integer(std::string_view key, std::int64_t value) = 0;
-  virtual void boolean(std::string_view key, bool value) = 0;
-  virtual void text(std::string_view key, std::string_view value) = 0;
-  virtual void numbers(std::string_view key, std::span<const double> values) = 0;
-  virtual void begin_object(std::string_view key) = 0;
-  virtual void end_object() = 0;
 };
 
 //! The columns of a law that logs nothing of its own (a base of such laws).

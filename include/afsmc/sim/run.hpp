@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "afsmc/laws/law.hpp"
 #include "afsmc/reference/reference_signal.hpp"
+#include "afsmc/report_sink.hpp"
 #include "afsmc/sim/acceptance_monitor.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
 #include "afsmc/sim/row_sink.hpp"

@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
-#include "afsmc/laws/law.hpp"
 #include "afsmc/reference/reference_signal.hpp"
+#include "afsmc/report_sink.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
 #include "afsmc/sim/channel_spec.hpp"
 #include "afsmc/sim/loop_timing.hpp"
