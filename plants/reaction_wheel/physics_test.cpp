@@ -64,7 +64,7 @@ struct Model {
   }
 };
 
-State rk4(const Model& m, State q, double tau, double h) {
+State rk4(const Model& m, const State& q, double tau, double h) {
   const State k1 = m.dynamics(q, tau), k2 = m.dynamics(q + 0.5 * h * k1, tau),
               k3 = m.dynamics(q + 0.5 * h * k2, tau), k4 = m.dynamics(q + h * k3, tau);
   return q + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);

@@ -678,6 +678,7 @@ PYBIND11_MODULE(_afsmc, m) {
       "check_same_disturbance",
       [](const std::vector<std::tuple<std::string, std::int64_t, std::uint64_t>>& runs) {
         std::vector<afsmc::io::DisturbanceRecord> records;
+        records.reserve(runs.size());
         for (const auto& [spec, rows, digest] : runs)
           records.push_back({spec, rows, digest});
         afsmc::io::check_same_disturbance(records);
