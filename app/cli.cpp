@@ -520,7 +520,7 @@ int run_command_line(int argc, char** argv) {
       ->check(kSeedValidator);
   sweep->add_option("--metric", sweep_args.metric,
                     "the heat maps' second quantity: a channel's IAE or actuator variation as "
-                    "runs.csv names it (default: the first channel's IAE; the REMUS: "
+                    "runs.csv names it (default: the first channel's IAE; e.g. "
                     "depth_iae_m_s, heading_iae_deg_s, depth_actuator_variation_deg_per_s, "
                     "heading_actuator_variation_deg_per_s)");
   sweep->add_option("--out", sweep_args.out,

@@ -13,7 +13,9 @@ target_link_libraries(afsmc_runs PUBLIC afsmc::sim PRIVATE $<BUILD_INTERFACE:afs
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)  # campaigns: tbb::parallel_for over runs
-file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+# A plant's figure hooks (plants/NAME/figures.cpp) draw with the figures' kit: compiled here.
+file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+     ${PROJECT_SOURCE_DIR}/plants/*/figures.cpp)
 add_library(afsmc_io STATIC ${io_sources})
 add_library(afsmc::io ALIAS afsmc_io)
 # Position-independent, so that the Python extension (a shared object) can link it too; the

@@ -3,9 +3,16 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "afsmc/plant_list.hpp"
 #include "plants/remus100/config.hpp"
+
+namespace afsmc::io {  // its figure hooks draw with the figures' kit (src/io/figure_kit.hpp)
+struct FigureOptions;
+struct FigureScript;
+struct OverlayPlan;
+}  // namespace afsmc::io
 
 namespace afsmc::plants::remus100 {
 
@@ -22,6 +29,13 @@ struct Remus100Plant {
   //! Its straight-and-level trim in words (`afsmc trim`: trim_report.hpp; defined in run.cpp).
   //! An optional hook of a plant: `afsmc trim` on a plant without one says so.
   [[nodiscard]] static std::string trim(const Config& c);
+  //! Its figures, optional hooks of a plant (without them the figures are those of its
+  //! channels), defined in figures.cpp and compiled with the figures (afsmc::io): those of a run
+  //! (depth, heading, fins, plan view, 3-D path, current, sliding variables, Vₛ, κ̂, B̂, attitude,
+  //! spectra, summary: the paper's Figs. 2–11 and more) and what a comparison overlays.
+  [[nodiscard]] static std::vector<io::FigureScript> run_figures(
+      const std::vector<std::string>& columns, const io::FigureOptions& options);
+  [[nodiscard]] static io::OverlayPlan overlay_plan(const io::FigureOptions& options);
   //! The run (assemble.hpp's make_run); defined in run.cpp, the one translation unit that
   //! compiles the REMUS's loop.
   [[nodiscard]] static std::unique_ptr<sim::Run> make_run(const Config& c,

@@ -49,8 +49,8 @@ const sim::ColumnInfo* column_of(const Campaign& campaign, std::string_view name
   return nullptr;
 }
 
-//! What moves the channels: fins (control surfaces: every actuator an angle, as the REMUS's), or
-//! another plant's actuator (a force, a torque).
+//! What moves the channels: fins (control surfaces: every actuator an angle, e.g. stern planes and
+//! rudders), or another plant's actuator (a force, a torque).
 bool fins(const Campaign& campaign) {
   const auto& channels = campaign.channels();
   return !channels.empty() && std::all_of(channels.begin(), channels.end(),

@@ -13,13 +13,12 @@
 #include "afsmc_io/metric_fields.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/text_format.hpp"
+#include "figure_kit.hpp"
 #include "gnuplot_script.hpp"
 
 namespace afsmc::io {
 
 namespace {
-
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 //! Entry e's metrics of channel c as reported (metric_fields).
 std::vector<MetricField> fields(const ComparisonEntry& e, std::size_t c) {
@@ -170,6 +169,39 @@ std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures
   return FigureScript{"fin_spectra", std::move(s)};
 }
 
+//! The overlays of a plant's channels (a plant without an overlay hook of its own): per
+//! channel its output with its reference, and its actuator.
+OverlayPlan channel_overlays(const FigureOptions& options) {
+  OverlayPlan p;
+  p.columns_doc = "1 t [s]";
+  p.using_expr = "(column(\"t\"))";
+  int k = 1;
+  for (const FigureOptions::Channel& c : options.channels) {
+    const sim::ColumnInfo y = column_words(options, c.spec.output),
+                          u = column_words(options, c.spec.actuator);
+    const bool angle = c.spec.angle, fin = c.spec.actuator_unit == "rad";
+    const std::string y_unit = angle ? "°" : c.spec.unit, u_unit = fin ? "°" : c.spec.actuator_unit;
+    const auto value = [](const std::string& column, bool degrees) {
+      return degrees ? fmt::format(":(deg(column(\"{}\")))", column)
+                     : fmt::format(":(column(\"{}\"))", column);
+    };
+    p.using_expr +=
+        value(c.spec.output, angle) + value(c.spec.reference, angle) + value(c.spec.actuator, fin);
+    p.columns_doc +=
+        fmt::format(", {} {} [{}], {} {} [{}], {} {} [{}]", k + 1, c.spec.output, y_unit, k + 2,
+                    c.spec.reference, y_unit, k + 3, c.spec.actuator, u_unit);
+    const std::string limit = "afsmc_limit_" + c.spec.actuator;
+    p.limits += fmt::format("{} = {}  # the {}'s amplitude limit [{}]; NaN: none drawn\n", limit,
+                            limit_value(c.spec.actuator_limit, fin), u.words, u_unit);
+    p.overlays.push_back({c.spec.name, fmt::format("{} {}", y.words, y.symbol), c.reference,
+                          fmt::format("{} [{}]", y.symbol, y_unit), k + 1, k + 2, false, false});
+    p.overlays.push_back({c.spec.actuator, u.words, "", fmt::format("{} [{}]", u.symbol, u_unit),
+                          k + 3, 0, false, true, limit, u_unit});
+    k += 3;
+  }
+  return p;
+}
+
 }  // namespace
 
 std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_dir,
@@ -177,77 +209,20 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
                                           const std::vector<ComparisonEntry>& entries,
                                           const FigureOptions& options) {
   if (entries.empty()) return {};
-  // common.gp: the look, and per controller one datablock $runN read from its trajectory.csv.
-  // The REMUS: 1 t, 2 z, 3 z_ref, 4 ψ unwrapped, 5 ψ_d nearest ψ [°], 6 δ_s, 7 δ_r [°]. A plant
-  // with generic figures: t, then per channel its output, reference and actuator (angles in °).
-  struct Overlay {
-    std::string name;
-    std::string what;  // title, before the reference
-    std::string reference;
-    std::string ylabel;
-    int column, reference_column;  // in $runN; 0: none
-    bool reversed, fin;
-    std::string limit = "afsmc_fin_limit";  // the actuator's limit variable (fin overlays)
-    std::string unit = "°";
-  };
-  std::vector<Overlay> overlays;
-  std::string columns_doc, using_expr, limits;
-  const auto limit_text = [](double limit, bool degrees) {
-    return std::isfinite(limit) && limit > 0 ? gp::number(degrees ? limit * kDeg : limit)
-                                             : std::string("NaN");
-  };
-  if (options.channels.empty()) {
-    columns_doc =
-        "1 t [s], 2 z [m], 3 z_ref [m], 4 heading psi unwrapped [deg],\n"
-        "# 5 psi_ref at its angle nearest psi [deg], 6 delta_s [deg], 7 delta_r [deg]";
-    using_expr =
-        "(column(\"t\")):(column(\"z\")):(column(\"z_ref\")):(afsmc_psi = "
-        "unwrap(column(\"psi\")), deg(afsmc_psi)):(deg(afsmc_psi + ssa(column(\"psi_ref\") - "
-        "column(\"psi\")))):(deg(column(\"delta_s\"))):(deg(column(\"delta_r\")))";
-    limits = fmt::format("afsmc_fin_limit = {}  # the fins' amplitude limit [°]; NaN: none drawn\n",
-                         limit_text(options.fin_limit_rad, true));
-    const auto said = [&](std::size_t c) {  // channel c's reference in words
-      return c < options.references.size() ? options.references[c] : std::string();
-    };
-    overlays = {
-        {"depth", "depth z", said(0), "z [m]", 2, 3, true, false},
-        {"heading", "heading ψ", said(1), "ψ [°]", 4, 5, false, false},
-        {"stern_planes", "stern planes", "", "δ_s [°]", 6, 0, false, true},
-        {"rudders", "rudders", "", "δ_r [°]", 7, 0, false, true},
-    };
-  } else {
-    columns_doc = "1 t [s]";
-    using_expr = "(column(\"t\"))";
-    int k = 1;
-    const auto words = [&](const std::string& column) {
-      for (const sim::ColumnInfo& i : options.columns)
-        if (i.name == column) return i;
-      return sim::ColumnInfo{column, column, column, ""};
-    };
-    for (const FigureOptions::Channel& c : options.channels) {
-      const sim::ColumnInfo y = words(c.spec.output), u = words(c.spec.actuator);
-      const bool angle = c.spec.angle, fin = c.spec.actuator_unit == "rad";
-      const std::string y_unit = angle ? "°" : c.spec.unit,
-                        u_unit = fin ? "°" : c.spec.actuator_unit;
-      const auto value = [](const std::string& column, bool degrees) {
-        return degrees ? fmt::format(":(deg(column(\"{}\")))", column)
-                       : fmt::format(":(column(\"{}\"))", column);
-      };
-      using_expr += value(c.spec.output, angle) + value(c.spec.reference, angle) +
-                    value(c.spec.actuator, fin);
-      columns_doc +=
-          fmt::format(", {} {} [{}], {} {} [{}], {} {} [{}]", k + 1, c.spec.output, y_unit, k + 2,
-                      c.spec.reference, y_unit, k + 3, c.spec.actuator, u_unit);
-      const std::string limit = "afsmc_limit_" + c.spec.actuator;
-      limits += fmt::format("{} = {}  # the {}'s amplitude limit [{}]; NaN: none drawn\n", limit,
-                            limit_text(c.spec.actuator_limit, fin), u.words, u_unit);
-      overlays.push_back({c.spec.name, fmt::format("{} {}", y.words, y.symbol), c.reference,
-                          fmt::format("{} [{}]", y.symbol, y_unit), k + 1, k + 2, false, false});
-      overlays.push_back({c.spec.actuator, u.words, "", fmt::format("{} [{}]", u.symbol, u_unit),
-                          k + 3, 0, false, true, limit, u_unit});
-      k += 3;
-    }
-  }
+  // common.gp: the look, and per controller one datablock $runN read from its trajectory.csv:
+  // what the plant's overlay hook reads when it has one, else per channel its output, reference
+  // and actuator.
+  const OverlayPlan plan = Plants::visit(static_cast<std::size_t>(options.plant), [&](auto plant) {
+    using P = decltype(plant);
+    if constexpr (requires { P::overlay_plan(options); })
+      return P::overlay_plan(options);
+    else
+      return channel_overlays(options);
+  });
+  const std::string& columns_doc = plan.columns_doc;
+  const std::string& using_expr = plan.using_expr;
+  const std::string& limits = plan.limits;
+  const std::vector<OverlayPlan::Overlay>& overlays = plan.overlays;
   std::string common = fmt::format(
       "# afsmc comparison overlays: what every overlay script of this folder loads first: the\n"
       "# look, then each controller's run read once per gnuplot session from its\n"
@@ -340,11 +315,9 @@ std::vector<FigureScript> overlay_scripts(const std::filesystem::path& figures_d
       body += last ? "  set format x '%g'\n  set xlabel 'time t [s]'\n"
                    : "  set format x ''\n  unset xlabel\n";
       if (i > 0) body += "  unset key\n";
-      std::vector<std::string> elements{fmt::format(
-          "$run{} using 1:{} with lines ls 1 lw {} title {}", i + 1, o.column, o.fin ? "1" : "2",
-          gp::quote(o.fin                      ? "actual"
-                    : options.channels.empty() ? "vehicle"
-                                               : "plant"))};
+      std::vector<std::string> elements{
+          fmt::format("$run{} using 1:{} with lines ls 1 lw {} title {}", i + 1, o.column,
+                      o.fin ? "1" : "2", gp::quote(o.fin ? std::string("actual") : plan.measured))};
       if (o.reference_column != 0)
         elements.push_back(fmt::format("$run{} using 1:{} with lines ls 2 title 'reference'", i + 1,
                                        o.reference_column));

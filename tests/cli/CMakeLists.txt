@@ -56,6 +56,10 @@ add_test(NAME cli.compare_no_controllers
 add_test(NAME cli.list_plants
          COMMAND bash -c "names=$($0 schema --list-plants) && test \"$(head -n 1 <<<\"$names\")\" = remus100 && test $(wc -l <<<\"$names\") -ge 4 && for n in $names; do $0 schema --plant $n > /dev/null || exit 1; done"
                  $<TARGET_FILE:afsmc>)
+# The generic floors name no plant: a plant's figures and commands come through its hooks.
+add_test(NAME layout.generic_code_names_no_plant
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generic_code_names_no_plant.sh $<TARGET_FILE:afsmc>
+                 ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.trim_other_plant
          COMMAND ${expect} 2 "ball-beam.toml:[0-9]+:[0-9]+: plant: is \"ball_beam\": it has no trim to solve .*afsmc trim solves that of remus100" $<TARGET_FILE:afsmc> trim
                  ${PROJECT_SOURCE_DIR}/scenarios/ball-beam.toml)

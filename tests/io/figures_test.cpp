@@ -131,11 +131,19 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-FigureOptions options(std::string title = "unit test") {
+//! The options of a REMUS run: its two channels, the fins' limit kLimit (none: +inf).
+FigureOptions options(std::string title = "unit test", double limit = kLimit) {
   FigureOptions o;
   o.title = std::move(title);
-  o.fin_limit_rad = kLimit;
+  o.plant = afsmc::plant_id<afsmc::plants::remus100::Remus100Plant>;
   o.references = {"10 m", "190°"};
+  for (const char* actuator : {"delta_s", "delta_r"}) {
+    FigureOptions::Channel c;
+    c.spec.actuator = actuator;
+    c.spec.actuator_unit = "rad";
+    c.spec.actuator_limit = limit;
+    o.channels.push_back(c);
+  }
   return o;
 }
 
@@ -304,8 +312,7 @@ TEST(FigureScripts, FinFiguresDrawTheLimitsAZoomAndTheCommandOnlyWhereItDiffers)
   EXPECT_TRUE(contains(text_of(scripts, "rudders"), "afsmc_zoom_delta_r_from"));
   EXPECT_TRUE(contains(text_of(scripts, "summary"), "afsmc_fin_limit with lines ls 4"));
   // Without a limit: none drawn.
-  FigureOptions no_limit = options();
-  no_limit.fin_limit_rad = std::numeric_limits<double>::infinity();
+  const FigureOptions no_limit = options("unit test", std::numeric_limits<double>::infinity());
   EXPECT_TRUE(contains(text_of(figure_scripts(all_columns(), no_limit), "common"),
                        "afsmc_fin_limit = NaN"));
 }
@@ -342,8 +349,9 @@ TEST(FigureScripts, TitlesCarryTheReferenceOfTheScenarioFlown) {
   const FigureOptions o = afsmc::io::figure_options(read.scenario, *afsmc::make_run(read.scenario));
   EXPECT_EQ(o.title, "dive");
   EXPECT_EQ(o.references, (std::vector<std::string>{"25 m", "-45°"}));
+  ASSERT_EQ(o.channels.size(), 2U);
   EXPECT_NEAR(
-      o.fin_limit_rad,
+      o.channels[0].spec.actuator_limit,
       read.scenario.config_of<afsmc::plants::remus100::Remus100Plant>().vehicle.fin_limit_deg *
           kPi / 180,
       1e-12);

@@ -16,8 +16,8 @@
 namespace afsmc::io {
 
 //! The most runs one campaign takes: their results are kept in memory to the end, ≈ 130 bytes
-//! per run of the REMUS (CampaignResults: 8 per metric and drawn value, 10 more), so at most
-//! ≈ 1.3 GB.
+//! per run of a two-channel plant (CampaignResults: 8 per metric and drawn value, 10 more), so at
+//! most ≈ 1.3 GB.
 inline constexpr std::int64_t kMaxCampaignRuns = 10000000;
 
 //! The most --grid axes of a sweep (its tables and heat maps are two-dimensional).
@@ -88,7 +88,7 @@ class Campaign {
   //! The metrics every run records (campaign_metrics() of the base scenario's run).
   [[nodiscard]] const std::vector<CampaignMetric>& metrics() const noexcept { return metrics_; }
   //! The channels of the plant (those of the base scenario's run), and the words of its columns
-  //! (sim::Run::column_info; empty for the REMUS, whose figures name their own).
+  //! (sim::Run::column_info; empty for a plant whose figure hooks name their own).
   [[nodiscard]] const std::vector<sim::ChannelSpec>& channels() const noexcept { return channels_; }
   [[nodiscard]] const std::vector<sim::ColumnInfo>& columns() const noexcept { return columns_; }
   //! Where every finished run's channel outputs (depth and heading) are sampled (the base

@@ -47,7 +47,7 @@ struct CampaignExecution {
 //! written in, "z_m", "psi_deg" (angles in degrees), "x_m".
 [[nodiscard]] std::string envelope_column(const sim::ChannelSpec& channel);
 
-//! envelope.csv: per instant of campaign.grid(): t, then for each channel's output (the REMUS: z
+//! envelope.csv: per instant of campaign.grid(): t, then for each channel's output (e.g. z
 //! [m] and psi, written in degrees) the min, p5, p50, p95 and max over the finished runs
 //! (envelope_column() + "_min", z_m_p5, …, psi_deg_max), runs (how many runs have a value there:
 //! min and max are over them) and quantile_runs (those the quantiles are over: the finished runs

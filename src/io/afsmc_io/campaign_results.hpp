@@ -65,8 +65,8 @@ class EnvelopeAccumulator {
 
 //! Everything a campaign keeps of its runs, in memory of O(1) per run: per run of its range,
 //! the outcome, the acceptance, the seed, the m metrics and the k drawn values in columns
-//! (8·(m + k) + 10 bytes: 130 for the REMUS's 14 metrics and one --vary key); the reasons of
-//! the runs that failed; and the envelope of the finished runs' channel outputs, e.g. depth and
+//! (8·(m + k) + 10 bytes: 130 for a two-channel plant's 14 metrics and one --vary key); the reasons
+//! of the runs that failed; and the envelope of the finished runs' channel outputs, e.g. depth and
 //! heading (EnvelopeAccumulator). A run's trajectory is never kept: its record is reduced to this
 //! as soon as it ends.
 class CampaignResults {

@@ -27,29 +27,29 @@ struct FigureScript {
 };
 
 //! What the run figures say beyond the trajectory's columns: all of it from the scenario flown
-//! (figure_options), so that a figure never cites a value the run did not use.
+//! and its assembled run (figure_options), so that a figure never cites a value the run did not
+//! use.
 struct FigureOptions {
   std::string title;  //!< heads every figure, e.g. the scenario's name
-  //! The fins' amplitude limit [rad]: drawn at ±limit on the fin figures (+inf or NaN: none).
-  double fin_limit_rad = std::numeric_limits<double>::infinity();
+  //! The plant flown: its figure hook draws the figures when it has one (plant_list.hpp), else
+  //! those of its channels.
+  PlantId plant{};
   //! Each channel's reference in words, in the run's order, e.g. "10 m", "step 10 → 25 m at
   //! t = 20 s", "30°"; an empty or missing one is unsaid.
   std::vector<std::string> references;
-  double zoom_s = 5.0;  //!< length of the fin figures' zoomed window [s]
-  //! The band Φ of each channel's sliding diagnostics [unit of s] (sim::SlidingSpec), drawn as
-  //! ½Φ² on the Lyapunov figure; NaN: not drawn.
-  double band_pitch = std::numeric_limits<double>::quiet_NaN();
-  double band_yaw = std::numeric_limits<double>::quiet_NaN();
-  //! The curves of the actuator spectrum figure, read from ../spectrum.csv: its column, and the
-  //! title of the curve; none: no spectrum figure. With what the segments were, in words.
+  double zoom_s = 5.0;  //!< length of the actuator figures' zoomed window [s]
+  //! The curves of the actuator spectrum figure, read from ../spectrum.csv: its column, the
+  //! actuator's column and the title of the curve; none: no spectrum figure. With what the
+  //! segments were, in words.
   struct SpectrumCurve {
-    std::string column;  //!< e.g. "psd_delta_s_deg2_per_hz"
-    std::string title;   //!< e.g. "stern planes δ_s"
+    std::string column;    //!< e.g. "psd_delta_s_deg2_per_hz"
+    std::string actuator;  //!< e.g. "delta_s"
+    std::string title;     //!< e.g. "delta_s (depth)", unless the plant's figures name it
   };
   std::vector<SpectrumCurve> spectrum;
   std::string spectrum_note;  //!< e.g. "Welch, 18 Hann segments of 20.48 s, Δf = 0.049 Hz"
-  //! A plant with generic figures (every plant but the REMUS, whose columns it describes:
-  //! sim::Run::column_info): its channels, and the words of its columns. Empty: the REMUS's.
+  //! The run's channels (sim::Run::channel): what each flies, its actuator and its limit, its
+  //! reference in words, its law's columns and its sliding band.
   struct Channel {
     sim::ChannelSpec spec;
     std::string reference;  //!< in words, e.g. "0.3 m"
@@ -58,11 +58,13 @@ struct FigureOptions {
     std::string s_unit;                                      //!< unit of s, e.g. "rad/s"
   };
   std::vector<Channel> channels;
+  //! The words of the plant's columns (sim::Run::column_info); the plant's figure hook names
+  //! its own when it has one.
   std::vector<sim::ColumnInfo> columns;
 };
 
 //! The references of a scenario's channels, in the order of its run's channels, with the units
-//! their keys are in (its plant's references(), e.g. the REMUS: depth in m, heading in degrees).
+//! their keys are in (its plant's references(), e.g. depth in m, heading in degrees).
 [[nodiscard]] ChannelReferences scenario_references(const Scenario& scenario);
 
 //! The options of a run of `scenario`: its name and its channels' references, in words.
@@ -78,15 +80,15 @@ struct FigureOptions {
 
 //! The figure folder of a run, meant for `RUN_DIR/figures/`: common.gp (the look, and the series
 //! the figures plot, read once per gnuplot session from `../trajectory.csv` by column name into
-//! datablocks, angles in degrees, the heading unwrapped) and one script per figure the columns
-//! allow, in this order: depth, heading, stern_planes, rudders (the whole run above a zoomed
-//! window of options.zoom_s where the fin varies most; the ±limit lines; the command drawn only
-//! where it differs from the actual), plan_view (north–east, equal scales), trajectory_3d,
-//! current, sliding, lyapunov, adaptive_gains (κ̂), singletons_pitch, singletons_yaw (b̂_k),
-//! attitude, fin_spectrum (from ../spectrum.csv, when options.spectrum names curves) and
-//! summary (2×3 panels: depth, heading, stern planes, rudders, sliding variables, κ̂ or the
-//! attitude). A curve whose columns are missing is left out; a figure with no curve left (or
-//! without the time column "t", except the paths) is skipped; no figure at all: empty.
+//! datablocks, angles in degrees) and one script per figure the columns allow. Drawn by the
+//! plant's figure hook when it has one (plants/NAME/figures.cpp, e.g. the paper's figures);
+//! else per channel: its output and reference, each angle of the state with the value the
+//! surface asks of it, its actuator (the whole run above a zoomed window of options.zoom_s where
+//! it varies most; the ±limit lines; the command drawn only where it differs from the actual),
+//! the sliding variable s, Vₛ = ½s² with its band, κ̂ and B̂; then the actuator spectra (from
+//! ../spectrum.csv, when options.spectrum names curves). A curve whose columns are missing is
+//! left out; a figure with no curve left (or without the time column "t") is skipped; no figure
+//! at all: empty.
 [[nodiscard]] std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns,
                                                        const FigureOptions& options);
 

@@ -107,8 +107,8 @@ struct ReadScenario {
 [[nodiscard]] std::string to_toml(const Scenario& scenario);
 
 //! Every key of a scenario of `plant`: section, key, type, unit, default, accepted values, doc —
-//! as Markdown (the key reference of docs/scenarios.md for the REMUS, of docs/plants.md for the
-//! others) or as an annotated TOML file.
+//! as Markdown (the key references of docs/scenarios.md and docs/plants.md) or as an annotated TOML
+//! file.
 [[nodiscard]] std::string schema_markdown(PlantId plant = PlantId{});
 [[nodiscard]] std::string schema_toml(PlantId plant = PlantId{});
 

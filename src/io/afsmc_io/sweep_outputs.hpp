@@ -30,7 +30,7 @@ struct SweepCell {
 };
 
 //! The metrics grid.csv reports per cell (runs.csv names): the IAE of every channel, then their
-//! actuator (fin) variation: for the REMUS depth_iae_m_s, heading_iae_deg_s,
+//! actuator (fin) variation, e.g. depth_iae_m_s, heading_iae_deg_s,
 //! depth_actuator_variation_deg_per_s, heading_actuator_variation_deg_per_s.
 [[nodiscard]] std::vector<std::string> sweep_metrics(const Campaign& campaign);
 

@@ -1,0 +1,313 @@
+#include "figure_kit.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "afsmc/math/angle.hpp"
+#include "afsmc_io/metric_fields.hpp"
+#include "gnuplot_script.hpp"
+
+namespace afsmc::io {
+
+void SeriesPlan::add_group(std::vector<Series> group) {
+  if (group.empty()) return;
+  if (blocks_.empty() || blocks_.back().size() + group.size() > kPerBlock) blocks_.emplace_back();
+  for (Series& s : group) {
+    where_[s.key] = {static_cast<int>(blocks_.size()), static_cast<int>(blocks_.back().size()) + 2};
+    blocks_.back().push_back(std::move(s));
+  }
+}
+
+std::string SeriesPlan::vs_time(const std::string& key) const {
+  const Location l = at(key);
+  return fmt::format("$series{} using 1:{}", l.block, l.column);
+}
+
+std::string SeriesPlan::block_of(const std::string& key) const {
+  return fmt::format("$series{}", at(key).block);
+}
+
+sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column) {
+  for (const sim::ColumnInfo& i : o.columns)
+    if (i.name == column) return i;
+  return {column, column, column, ""};
+}
+
+std::string col(std::string_view name) {
+  return fmt::format("column(\"{}\")", name);
+}
+std::string deg_of(std::string_view name) {
+  return fmt::format("(deg({}))", col(name));
+}
+
+//! The columns "b_<channel>_<k>" (k a decimal index), ordered by k.
+std::vector<std::pair<unsigned long, std::string>> singleton_columns(
+    const std::vector<std::string>& columns, std::string_view channel) {
+  const std::string prefix = fmt::format("b_{}_", channel);
+  std::vector<std::pair<unsigned long, std::string>> found;
+  for (const auto& c : columns) {
+    if (c.size() <= prefix.size() || c.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = c.substr(prefix.size());
+    if (digits.size() > 9 ||
+        !std::all_of(digits.begin(), digits.end(), [](char d) { return d >= '0' && d <= '9'; }))
+      continue;
+    found.emplace_back(std::stoul(digits), c);
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// The figures.
+
+//! "TITLE: what" (or "what"), for a noenhanced title.
+std::string heading_text(const FigureOptions& o, std::string_view what) {
+  return o.title.empty() ? std::string(what) : fmt::format("{}: {}", o.title, what);
+}
+
+std::string figure_header(std::string_view name, std::string_view caption) {
+  return fmt::format(
+      "# afsmc figure '{0}': {1}.\n"
+      "# Written by afsmc (edit freely to restyle). Run from this directory: gnuplot {0}.gp\n"
+      "# writes {0}.png and {0}.svg; gnuplot figures.gp draws every figure of the folder.\n"
+      "reset\n"
+      "load 'common.gp'\n",
+      name, caption);
+}
+
+namespace {
+//! The common settings of a plot against time.
+constexpr const char* kTimeAxis =
+    "set xlabel 'time t [s]'\n"
+    "set autoscale xfix\n"
+    "set offsets 0, 0, graph 0.04, graph 0.04\n";
+
+}  // namespace
+
+std::string element(std::string_view data, std::string_view style, std::string_view title) {
+  return fmt::format("{} {} {}", data, style,
+                     title.empty() ? std::string("notitle") : "title " + gp::quote(title));
+}
+
+std::string plot_command(const std::vector<std::string>& elements, std::string_view verb) {
+  return fmt::format("{} {}", verb, fmt::join(elements, ", \\\n     "));
+}
+
+//! Channel c's reference in words, empty when unsaid.
+std::string_view reference_of(const FigureOptions& o, std::size_t c) {
+  return c < o.references.size() ? std::string_view(o.references[c]) : std::string_view();
+}
+
+std::string reference_suffix(std::string_view reference) {
+  return reference.empty() ? std::string() : fmt::format(", reference {}", reference);
+}
+
+std::optional<FigureScript> time_figure(const SeriesPlan& plan, std::string_view name,
+                                        std::string_view caption, std::string_view title,
+                                        std::string_view ylabel, std::string_view settings,
+                                        const std::vector<TimeCurve>& curves) {
+  std::vector<std::string> elements;
+  for (const TimeCurve& c : curves)
+    if (plan.has(c.key)) elements.push_back(element(plan.vs_time(c.key), c.style, c.title));
+  if (elements.empty()) return std::nullopt;
+  std::string s = figure_header(name, caption);
+  s += fmt::format("set title {} noenhanced\nset ylabel {}\n{}{}", gp::quote(title),
+                   gp::quote(ylabel), kTimeAxis, settings);
+  s += gp::single_output(name, plot_command(elements));
+  return FigureScript{std::string(name), std::move(s)};
+}
+
+//! The limit lines of a fin panel (nothing when there is no limit): `limit` its gnuplot variable.
+std::string limit_elements(bool titled, std::string_view limit, std::string_view unit) {
+  return fmt::format(
+      "{0} with lines ls 4 {1}, -{0} with lines ls 4 notitle", limit,
+      titled ? fmt::format("title sprintf('limit ±%.4g{}', {})",
+                           unit == "°" ? std::string("°") : " " + std::string(unit), limit)
+             : std::string("notitle"));
+}
+
+std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
+                                       const FigureOptions& o) {
+  if (!plan.has(f.actual) && !plan.has(f.command)) return std::nullopt;
+  std::string s = figure_header(f.figure, f.caption);
+  const std::string ylabel = fmt::format("{} {} [{}]", f.name, f.symbol, f.unit);
+  s += fmt::format(
+      "has_limit = {1} == {1}\n"
+      "# fixed y range with the limits inside; autoscaled without a limit\n"
+      "if (has_limit) {{ set yrange [-1.18*{1}:1.18*{1}] }}\n"
+      "set ylabel {0}\n"
+      "set xzeroaxis lt -1 lw 0.5\n",
+      gp::quote(ylabel), f.limit);
+  const std::string command_title = fmt::format("command {} (where it differs)", f.command_symbol);
+  std::string body;
+  // The whole run, with the zoomed window shaded.
+  body += fmt::format(
+      "  set multiplot\n"
+      "  set lmargin at screen {0}\n  set rmargin at screen {1}\n"
+      "  set tmargin at screen {2}\n  set bmargin at screen 0.55\n"
+      "  set title {3} noenhanced\n"
+      "  unset xlabel\n  set autoscale xfix\n",
+      gp::kLeft, gp::kRight, gp::kTop,
+      gp::quote(heading_text(o, fmt::format("{}, actual and commanded", f.name))));
+  const bool zoom = plan.has(f.actual);
+  if (zoom)
+    body += fmt::format(
+        "  set object 1 rect from afsmc_zoom_{0}_from, graph 0 to afsmc_zoom_{0}_to, graph 1 "
+        "behind fc rgb '#ececec' fs solid 1.0 noborder\n",
+        f.actual);
+  // The command first, the actual drawn over it: the line is never hidden under the points.
+  std::vector<std::string> full;
+  if (plan.has(f.command))
+    full.push_back(element(plan.vs_time(f.command), "with points ls 3", command_title));
+  if (plan.has(f.actual))
+    full.push_back(element(plan.vs_time(f.actual), "with lines ls 1 lw 1",
+                           fmt::format("actual {}", f.symbol)));
+  body += "  if (has_limit) {\n    " + plot_command(full) + ", \\\n     " +
+          limit_elements(true, f.limit, f.unit) + "\n  } else {\n    " + plot_command(full) +
+          "\n  }\n";
+  if (zoom) {
+    body += fmt::format(
+        "  unset object 1\n"
+        "  # The zoomed window: the {2} s where {0} varies most (the last {2} s if it never "
+        "moves).\n"
+        "  set tmargin at screen 0.40\n  set bmargin at screen {3}\n"
+        "  set xlabel 'time t [s]'\n  set title offset 0, 0\n"
+        "  set title sprintf('zoom: %s %.4g–%.4g s', afsmc_zoom_{0}_busy ? 'the "
+        "{2} s of largest variation,' : 'the last {2} s (the {4} never moves),', "
+        "afsmc_zoom_{0}_from, afsmc_zoom_{0}_to)\n"
+        "  set xrange [afsmc_zoom_{0}_from:afsmc_zoom_{0}_to]\n",
+        f.actual, f.figure, gp::number(o.zoom_s), gp::kBottom, f.degrees ? "fin" : f.name);
+    std::vector<std::string> window;
+    if (plan.has(f.command))
+      window.push_back(element(plan.vs_time(f.command), "with points ls 3 pt 6 ps 0.9 lw 1.5", ""));
+    window.push_back(
+        element(plan.vs_time(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.45", ""));
+    body += "  if (has_limit) {\n    " + plot_command(window) + ", \\\n     " +
+            limit_elements(false, f.limit, f.unit) + "\n  } else {\n    " + plot_command(window) +
+            "\n  }\n";
+  }
+  body += "  unset multiplot\n";
+  s += gp::multi_output(f.figure, body);
+  return FigureScript{f.figure, std::move(s)};
+}
+
+//! The power spectral density of every channel's actual actuator, log–log, from ../spectrum.csv,
+//! with the band edges of metrics.json's spectrum tables.
+std::optional<FigureScript> spectrum_figure(const FigureOptions& o, const std::vector<Fin>& fins) {
+  if (o.spectrum.empty()) return std::nullopt;
+  std::string s = figure_header("fin_spectrum", "power spectral density of the actual actuators");
+  s += "set datafile separator ','\nset datafile columnheaders\n"
+       "set logscale xy\nset format y '10^{%T}'\nset format x '%g'\nset autoscale xfix\n"
+       "set grid xtics ytics mxtics lc rgb '#dddddd'\n"
+       "set xlabel 'frequency f [Hz]'\n"
+       "set ylabel 'power spectral density [°²/Hz] (log scale)'\n";
+  for (double edge : kSpectrumBandEdgesHz)
+    s += fmt::format(
+        "set arrow from {0}, graph 0 to {0}, graph 1 nohead lc rgb '#555555' dt (6, 4) lw 1.5 "
+        "front\n",
+        gp::number(edge));
+  s += fmt::format("set title {} noenhanced\n",
+                   gp::quote(heading_text(o, "actuator spectra, " + o.spectrum_note)));
+  std::vector<std::string> elements;
+  for (std::size_t i = 0; i < o.spectrum.size(); ++i) {
+    std::string title = o.spectrum[i].title;
+    for (const Fin& f : fins)
+      if (f.actual == o.spectrum[i].actuator) title = fmt::format("{} {}", f.name, f.symbol);
+    elements.push_back(element(
+        fmt::format(R"('../spectrum.csv' using 1:(column("{0}") > 0 ? column("{0}") : NaN))",
+                    o.spectrum[i].column),
+        fmt::format("with lines lt {} lw 1.5", i == 0 ? 1 : 4), title));
+  }
+  elements.push_back(element("NaN", "with lines lc rgb '#555555' dt (6, 4) lw 1.5", "band edges"));
+  s += gp::single_output("fin_spectrum", plot_command(elements));
+  return FigureScript{"fin_spectrum", std::move(s)};
+}
+
+std::string common_script(const SeriesPlan& plan, const FigureOptions& options,
+                          const std::vector<Fin>& fins, std::string_view limits) {
+  std::string s =
+      "# afsmc run figures: what every figure script of this folder loads first. The look\n"
+      "# (fonts, colours, the same plot area in every figure), then the series the figures\n"
+      "# plot, read from ../trajectory.csv by column name into datablocks ($series1, ...), in\n"
+      "# the units shown (angles in degrees), once per gnuplot session (figures.gp draws every\n"
+      "# figure in one session). Edit a series here and every figure follows.\n";
+  s += gp::style();
+  s += limits;
+  s += fmt::format("afsmc_zoom = {}  # the fin figures' zoomed window [s]\n",
+                   gp::number(options.zoom_s > 0 ? options.zoom_s : 5.0));
+  s += "if (!exists(\"afsmc_series_of\") || afsmc_series_of ne GPVAL_PWD) {\n"
+       "  set datafile separator ','\n"
+       "  set datafile columnheaders\n"
+       "  deg(x) = x*180/pi\n"
+       "  # the smallest signed angle, in (-pi, pi]\n"
+       "  ssa(a) = a - 2*pi*ceil((a - pi)/(2*pi))\n"
+       "  # a heading made continuous where it wraps at ±180° (state: afsmc_uw_*)\n"
+       "  unwrap(x) = (afsmc_uw_off = afsmc_uw_prev != afsmc_uw_prev ? 0 : x - afsmc_uw_prev > "
+       "pi ? afsmc_uw_off - 2*pi : x - afsmc_uw_prev < -pi ? afsmc_uw_off + 2*pi : "
+       "afsmc_uw_off, afsmc_uw_prev = x, x + afsmc_uw_off)\n"
+       "  # a command [°] where it differs from the actual by more than 0.1° (visibly), else NaN\n"
+       "  differs(c, a) = abs(c - a) > pi/1800 ? deg(c) : NaN\n"
+       "  # the same for an actuator in its own unit: visibly = by more than 0.1 % of its limit\n"
+       "  differs_by(c, a, limit) = abs(c - a) > (limit == limit ? limit/1000 : 0) ? c : NaN\n";
+  for (std::size_t b = 0; b < plan.blocks().size(); ++b) {
+    const auto& block = plan.blocks()[b];
+    s += fmt::format("  # $series{}: 1 t [s]", b + 1);
+    for (std::size_t i = 0; i < block.size(); ++i)
+      s += fmt::format("; {} {}", i + 2, block[i].what);
+    s += fmt::format(
+        "\n  afsmc_uw_prev = NaN\n  afsmc_uw_off = 0\n  set table $series{}\n  plot "
+        "'../trajectory.csv' using ({})",
+        b + 1, plan.timed() ? "column(\"t\")" : "$0");
+    for (const Series& series : block)
+      s += ":" + series.expr;
+    s += " with table\n  unset table\n";
+  }
+  // The datablocks are whitespace-separated and have no header line.
+  s += "  set datafile separator whitespace\n"
+       "  set datafile nocolumnheaders\n";
+  // The zoomed window of each fin: where its total variation over afsmc_zoom is largest (the
+  // last window when it never moves); a ring of cumulative variations, in one pass.
+  for (const Fin& f : fins) {
+    if (!plan.has(f.actual)) continue;
+    const std::string block = plan.block_of(f.actual);
+    const int c = plan.column(f.actual);
+    s += fmt::format(
+        "  # {0}: the {1} s window of largest total variation (zoomed panel of {2}.gp)\n"
+        "  stats {3} using 1 nooutput\n"
+        "  afsmc_t_first = STATS_min\n  afsmc_t_last = STATS_max\n  afsmc_n = STATS_records\n"
+        "  afsmc_dt = afsmc_n > 1 ? (afsmc_t_last - afsmc_t_first)/(afsmc_n - 1) : 1\n"
+        "  afsmc_w = int(floor(afsmc_zoom/afsmc_dt + 0.5))\n"
+        "  afsmc_w = afsmc_w < 1 ? 1 : afsmc_w\n"
+        "  array afsmc_ring[afsmc_w]\n"
+        "  afsmc_i = 0\n  afsmc_tv = 0\n  afsmc_prev = 0\n  afsmc_best = 0\n"
+        "  afsmc_best_t = afsmc_t_last\n"
+        "  stats {3} using (afsmc_i = afsmc_i + 1, afsmc_tv = afsmc_tv + (afsmc_i > 1 ? "
+        "abs(${4} - afsmc_prev) : 0), afsmc_prev = ${4}, afsmc_k = afsmc_i % afsmc_w + 1, "
+        "(afsmc_i > afsmc_w && afsmc_tv - afsmc_ring[afsmc_k] > afsmc_best) ? (afsmc_best = "
+        "afsmc_tv - afsmc_ring[afsmc_k], afsmc_best_t = $1) : 0, afsmc_ring[afsmc_k] = afsmc_tv, "
+        "0) nooutput\n"
+        "  afsmc_zoom_{0}_to = afsmc_best_t\n"
+        "  afsmc_zoom_{0}_from = afsmc_best_t - afsmc_w*afsmc_dt\n"
+        "  afsmc_zoom_{0}_from = afsmc_zoom_{0}_from < afsmc_t_first ? afsmc_t_first : "
+        "afsmc_zoom_{0}_from\n"
+        "  afsmc_zoom_{0}_to = afsmc_zoom_{0}_to > afsmc_zoom_{0}_from ? afsmc_zoom_{0}_to : "
+        "afsmc_zoom_{0}_from + 1\n"
+        "  afsmc_zoom_{0}_busy = afsmc_best > 0\n",
+        f.actual, gp::number(options.zoom_s), f.figure, block, c);
+  }
+  s += "  afsmc_series_of = GPVAL_PWD\n"
+       "}\n"
+       "set datafile separator whitespace\n"
+       "set datafile nocolumnheaders\n";
+  return s;
+}
+
+std::string limit_value(double limit, bool degrees) {
+  return std::isfinite(limit) && limit > 0 ? gp::number(degrees ? rad2deg(limit) : limit)
+                                           : std::string("NaN");
+}
+
+}  // namespace afsmc::io
