@@ -31,7 +31,7 @@
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/acceptance.hpp"
 #include "afsmc_io/atomic_file.hpp"
-#include "afsmc_io/column_digest.hpp"
+#include "afsmc_io/compare.hpp"
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/figures.hpp"
@@ -117,8 +117,6 @@ struct RunSummary {
   std::vector<ChannelMetricsResult> metrics;  // per channel
   std::vector<double> final_kappa;            // per channel (NaN: not adaptive)
   fs::path dir;
-  std::uint64_t disturbance = 0;  // digest of the plant's disturbance columns
-  std::int64_t rows = 0;          // rows logged
   std::vector<sim::ChannelSpec> channels;
   std::string line;  // "FILE: finished at t = … s; acceptance …; outputs in DIR"
 };
@@ -167,44 +165,31 @@ int exit_status(const std::vector<RunSummary>& runs, const std::vector<std::stri
 // `shown` is where they will be once published (what the user is told, in the summary's line,
 // printed once they are). With `figures`, its figures are drawn there. A stop request (SIGINT,
 // SIGTERM) ends the flight with app::Interrupted.
-RunSummary run_one(const io::ReadScenario& read, std::unique_ptr<sim::Run> run,
-                   const fs::path& file, const fs::path& out, const fs::path& shown,
-                   io::FigureRenderer* figures) {
+RunSummary run_one(const io::ReadScenario& read, sim::Run& run, const fs::path& file,
+                   const fs::path& out, const fs::path& shown, io::FigureRenderer* figures) {
   const Scenario& s = read.scenario;
-  const std::span<const std::string> disturbance = run->disturbance_columns();
-  io::ColumnDigest digest({disturbance.begin(), disturbance.end()});
-  run->attach(digest);
-  io::RunWriter writer(out, *run);
+  io::RunWriter writer(out, run);
   {
     Progress progress;
     progress.label = display_name(s, file);
-    run->run([&](double f) {
+    run.run([&](double f) {
       if (app::stop_requested().load(std::memory_order_relaxed)) throw app::Interrupted();
       progress(f);
     });
   }
-  writer.finish(*run, s);
+  writer.finish(run, s);
   if (figures) {
-    const std::vector<std::string> columns(run->columns().begin(), run->columns().end());
-    io::FigureSet set = io::run_figure_set(out, columns, io::figure_options(s, *run));
+    const std::vector<std::string> columns(run.columns().begin(), run.columns().end());
+    io::FigureSet set = io::run_figure_set(out, columns, io::figure_options(s, run));
     set.shown = shown / "figures";
     figures->add(std::move(set));
   }
-  RunSummary r{s.name,
-               run->status(),
-               io::evaluate_acceptance(*run),
-               {},
-               {},
-               out,
-               digest.hash(),
-               digest.rows(),
-               {},
-               {}};
-  for (std::size_t c = 0; c < run->channel_count(); ++c) {
-    r.channels.push_back(run->channel(c));
-    r.metrics.push_back(run->metrics(c));
+  RunSummary r{s.name, run.status(), io::evaluate_acceptance(run), {}, {}, out, {}, {}};
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    r.channels.push_back(run.channel(c));
+    r.metrics.push_back(run.metrics(c));
     ReportedNumber kappa("final_kappa");
-    run->report(c, kappa);
+    run.report(c, kappa);
     r.final_kappa.push_back(kappa.value());
   }
   std::string verdict;
@@ -285,75 +270,31 @@ void print_trim(const io::ReadScenario& read) {
   std::fputs(report->c_str(), stdout);
 }
 
-// The overrides that fly `spec` on the channels of the scenario file (io::controller_overrides).
-std::vector<std::string> controller_overrides(const fs::path& file,
-                                              const std::vector<std::string>& sets,
-                                              const std::string& spec,
-                                              const std::vector<std::string>& channels) {
-  return io::controller_overrides(
-      [&](const std::vector<std::string>& o) { return io::read_scenario_file(file, o); }, sets,
-      spec, channels);
+// Reads the scenario file with more overrides (what io::plan_comparison and the sweep read).
+io::ScenarioReader file_reader(const fs::path& file) {
+  return [file](const std::vector<std::string>& o) { return io::read_scenario_file(file, o); };
 }
 
-// A comparison read and assembled, before anything is written: every controller's scenario
-// and run.
-struct PreparedComparison {
-  std::string scenario_name;
-  io::FigureOptions figure_options;
-  std::vector<std::string> specs;
-  std::vector<io::ReadScenario> scenarios;
-  std::vector<std::unique_ptr<sim::Run>> runs;
-};
-
-PreparedComparison prepare_comparison(const fs::path& file, const std::vector<std::string>& sets,
-                                      const std::string& list) {
-  PreparedComparison p;
-  p.specs = io::controller_specs(list);
-  const io::ReadScenario base = io::read_scenario_file(file, sets);
-  std::vector<std::string> channels;
-  {
-    const auto run = io::assemble(base);
-    for (std::size_t c = 0; c < run->channel_count(); ++c)
-      channels.push_back(run->channel(c).name);
-    p.figure_options = io::figure_options(base.scenario, *run);
-  }
-  for (const auto& spec : p.specs) {
-    std::vector<std::string> s = sets;
-    for (std::string& o : controller_overrides(file, sets, spec, channels))
-      s.push_back(std::move(o));
-    p.scenarios.push_back(io::read_scenario_file(file, s));
-    p.runs.push_back(io::assemble(p.scenarios.back()));
-  }
-  p.scenario_name = display_name(base.scenario, file);
-  return p;
-}
-
-// Flies a prepared comparison into `out` (a staging folder; `shown` once published): each
-// controller's run folder, comparison.{csv,json,md} and the overlays. Returns the runs and the
-// table (printed once published).
-std::pair<std::vector<RunSummary>, std::string> compare(PreparedComparison p, const fs::path& file,
+// Flies a planned comparison (io::fly_comparison) into `out` (a staging folder; `shown` once
+// published): each controller's run folder, comparison.{csv,json,md} and the overlays. Returns
+// the runs and the table (printed once published).
+std::pair<std::vector<RunSummary>, std::string> compare(io::Comparison c, const fs::path& file,
                                                         const fs::path& out, const fs::path& shown,
                                                         io::FigureRenderer* figures) {
   std::vector<RunSummary> runs;
   std::vector<io::ComparisonEntry> entries;
-  std::vector<io::DisturbanceRecord> met;
-  for (std::size_t i = 0; i < p.specs.size(); ++i) {
-    const std::string folder = io::safe_folder_name(p.specs[i], "controller");
-    runs.push_back(
-        run_one(p.scenarios[i], std::move(p.runs[i]), file, out / folder, shown / folder, figures));
-    const RunSummary& r = runs.back();
-    entries.push_back(
-        {p.specs[i], r.dir, sim::to_string(r.status.code), r.metrics, r.acceptance, r.channels});
-    met.push_back({p.specs[i], r.rows, r.disturbance});
-    io::check_same_disturbance(met);
-  }
+  io::fly_comparison(c, [&](io::ComparedRun& r) {
+    const std::string folder = io::safe_folder_name(r.spec, "controller");
+    runs.push_back(run_one(r.scenario, *r.run, file, out / folder, shown / folder, figures));
+    entries.push_back(io::comparison_entry(r, out / folder));
+  });
   io::write_file_atomically(out / "comparison.csv", io::comparison_csv(entries));
-  io::write_file_atomically(out / "comparison.json", io::comparison_json(p.scenario_name, entries));
-  std::string md = io::comparison_markdown(p.scenario_name, entries);
+  io::write_file_atomically(out / "comparison.json", io::comparison_json(c.scenario_name, entries));
+  std::string md = io::comparison_markdown(c.scenario_name, entries);
   io::write_file_atomically(out / "comparison.md", md);
   if (figures) {
     const fs::path dir = out / "figures";
-    figures->add({dir, io::overlay_scripts(dir, p.scenario_name, entries, p.figure_options),
+    figures->add({dir, io::overlay_scripts(dir, c.scenario_name, entries, c.figure_options),
                   shown / "figures"});
   }
   return {std::move(runs), std::move(md)};
@@ -572,8 +513,8 @@ int run_command_line(int argc, char** argv) {
       }
       for (const std::string& spec : io::controller_specs(sweep_controllers)) {
         io::CampaignOptions o = sweep_options;
-        for (std::string& override_ :
-             controller_overrides(sweep_options.scenario_file, sweep_options.sets, spec, channels))
+        for (std::string& override_ : io::controller_overrides(
+                 file_reader(sweep_options.scenario_file), sweep_options.sets, spec, channels))
           o.sets.push_back(std::move(override_));
         sweep_args.controllers.emplace_back(spec, std::move(o));
       }
@@ -624,7 +565,7 @@ int run_command_line(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
-      const RunSummary r = run_one(s, std::move(assembled), scenario_file, folder.path(), out_dir,
+      const RunSummary r = run_one(s, *assembled, scenario_file, folder.path(), out_dir,
                                    figures ? &*figures : nullptr);
       std::vector<std::string> failed;
       if (figures) failed = wait_for_figures(*figures, "1 run", start);
@@ -634,7 +575,9 @@ int run_command_line(int argc, char** argv) {
     }
     if (cmp->parsed()) {
       if (const int refused = refuse_under_launcher("compare")) return refused;
-      PreparedComparison prepared = prepare_comparison(scenario_file, sets, controllers);
+      io::Comparison planned =
+          io::plan_comparison(file_reader(scenario_file), sets, io::controller_specs(controllers),
+                              scenario_file.stem().string());
       if (out_dir.empty())
         out_dir = fs::path("out") /
                   ("compare-" + io::safe_folder_name(scenario_file.stem().string(), "scenario"));
@@ -643,7 +586,7 @@ int run_command_line(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
-      const auto [runs, table] = compare(std::move(prepared), scenario_file, folder.path(), out_dir,
+      const auto [runs, table] = compare(std::move(planned), scenario_file, folder.path(), out_dir,
                                          figures ? &*figures : nullptr);
       std::vector<std::string> failed;
       if (figures) failed = wait_for_figures(*figures, "the runs and the overlays", start);
@@ -672,8 +615,8 @@ int run_command_line(int argc, char** argv) {
       for (std::size_t i = 0; i < cases.size(); ++i) {
         const auto& [file, read] = cases[i];
         const std::string name = file.stem().string();
-        runs.push_back(run_one(read, std::move(assembled[i]), file, folder.path() / name,
-                               out_dir / name, figures ? &*figures : nullptr));
+        runs.push_back(run_one(read, *assembled[i], file, folder.path() / name, out_dir / name,
+                               figures ? &*figures : nullptr));
       }
       std::vector<std::string> failed;
       if (figures) failed = wait_for_figures(*figures, "4 runs", start);

@@ -485,29 +485,20 @@ def _controller_specs(controllers: Any) -> list[str]:
     return _afsmc.controller_specs(controllers)
 
 
-def _check_same_disturbance(results: Mapping[str, "Result"]) -> None:
-    """Raises RuntimeError when two runs of a comparison of the same length met different
-    disturbances (the digest of the plant's disturbance columns, e.g. the ocean current): the
-    comparison would be void. ``afsmc compare``'s own check."""
-    _afsmc.check_same_disturbance(
-        [(spec, *r._handle.disturbance_digest) for spec, r in results.items()])
-
-
 def compare(scenario: Union[Scenario, str, PathLike], controllers: Any = ("afsmc", "smc"),
             overrides: Overrides = None) -> Comparison:
     """Flies the scenario once per controller spec, as ``afsmc compare --controllers``: a spec
     names one law for every channel (``"smc"``) or one per channel (``"smc/pid"``: depth, then
-    heading). Every controller's scenario is validated before the first run; each run is the
-    CLI's, bit for bit. As for the CLI, a spec may not be empty or named twice, and the runs
-    must meet the same disturbance (RuntimeError otherwise)."""
+    heading). It is the CLI's compare (io::plan_comparison and io::fly_comparison, with the GIL
+    released): every controller's scenario is read and assembled before the first run flies;
+    each run is the CLI's, bit for bit; a spec may not be empty or named twice; and every run
+    must meet the same disturbance as those before it (RuntimeError otherwise)."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
         scenario = scenario.with_overrides(overrides)
     specs = _controller_specs(controllers)
-    channels = _afsmc.channel_names(scenario._handle)
-    per_spec = {spec: scenario.with_overrides(_afsmc.controller_overrides(
-        scenario._text, scenario._source, scenario._overrides, spec, channels)) for spec in specs}
-    results = {spec: run(s) for spec, s in per_spec.items()}
-    _check_same_disturbance(results)
+    channels, flown = _afsmc.compare(scenario._text, scenario._source, scenario._overrides, specs)
+    results = {spec: Result(Scenario(scenario._text, scenario._source, overrides, handle), run)
+               for spec, overrides, handle, run in flown}
     return Comparison(channels, results)

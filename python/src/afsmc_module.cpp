@@ -33,6 +33,7 @@
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/campaign_summary.hpp"
 #include "afsmc_io/column_digest.hpp"
+#include "afsmc_io/compare.hpp"
 #include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
@@ -232,6 +233,8 @@ class PythonLaw {
 //! A flown run: the run (its log, metrics, acceptance) and the scenario it flew.
 struct RunHandle {
   std::shared_ptr<const ScenarioHandle> scenario;
+  //! What a comparison attached to the run (its disturbance digest): kept as long as the run.
+  std::unique_ptr<afsmc::io::ColumnDigest> digest;
   std::unique_ptr<afsmc::sim::Run> run;
 };
 
@@ -286,6 +289,18 @@ void check_signals(Flight& flight) {
   if (flight.interrupt) throw Interrupted{};
 }
 
+//! Flies an assembled run, the GIL released, keeping its whole log; whether Ctrl-C stopped it
+//! (check_signals).
+bool fly_recorded(afsmc::sim::Run& run, Flight& flight) {
+  (void)run.record();
+  try {
+    run.run([&flight](double /*fraction*/) { check_signals(flight); });
+  } catch (const Interrupted&) {
+    return true;
+  }
+  return false;
+}
+
 //! Assembles and flies the scenario's run with the GIL released (the run touches no Python
 //! object but through its Python laws, which take the GIL), keeping its whole log. A law's
 //! exception is raised after the run; Ctrl-C stops the run and raises KeyboardInterrupt (or a
@@ -305,12 +320,7 @@ std::shared_ptr<RunHandle> fly(const std::shared_ptr<const ScenarioHandle>& scen
       if (flight.missing_law.empty()) throw;
       throw afsmc::ParameterError(e.key(), e.message());
     }
-    (void)r->run->record();
-    try {
-      r->run->run([&flight](double /*fraction*/) { check_signals(flight); });
-    } catch (const Interrupted&) {
-      interrupted = true;
-    }
+    interrupted = fly_recorded(*r->run, flight);
   }
   if (interrupted) {  // the rows flown so far go with the exception
     flight.interrupt->value().attr("_afsmc_run") = py::cast(r);
@@ -634,19 +644,6 @@ PYBIND11_MODULE(_afsmc, m) {
       .def("to_toml", [](const ScenarioHandle& s) { return afsmc::io::to_toml(s.read.scenario); })
       .def_property_readonly("name", [](const ScenarioHandle& s) { return s.read.scenario.name; })
       .def_property_readonly("file", [](const ScenarioHandle& s) { return s.read.sources.file; });
-  m.def(
-      "channel_names",
-      [](const ScenarioHandle& s) {
-        Flight inspection;  // the channels' names need no Python law
-        inspection.never_flown = true;
-        const FlightScope scope(inspection);
-        const std::unique_ptr<afsmc::sim::Run> run = afsmc::io::assemble(s.read);
-        std::vector<std::string> names;
-        for (std::size_t c = 0; c < run->channel_count(); ++c)
-          names.push_back(run->channel(c).name);
-        return names;
-      },
-      py::arg("scenario").none(false));
   m.def("read_scenario", &read_text, py::arg("text"), py::arg("source"), py::arg("overrides"));
   // compare: the CLI's checks (io/comparison_plan.hpp), one implementation.
   m.def(
@@ -662,18 +659,52 @@ PYBIND11_MODULE(_afsmc, m) {
       },
       py::arg("controllers"));
   m.def(
-      "controller_overrides",
+      "compare",
       [](const std::string& text, const std::string& source,
-         const std::vector<std::string>& overrides, const std::string& spec,
-         const std::vector<std::string>& channels) {
-        return afsmc::io::controller_overrides(
-            [&](const std::vector<std::string>& o) {
-              return afsmc::io::read_scenario(text, source, o);
-            },
-            overrides, spec, channels);
+         const std::vector<std::string>& overrides, const std::vector<std::string>& specs) {
+        // io::plan_comparison and io::fly_comparison, as `afsmc compare` flies them (the same
+        // checks: the specs, the same disturbance after each run), each run recorded.
+        afsmc::io::Comparison c;
+        Flight flight;
+        flight.check_signals = on_main_thread();
+        bool interrupted = false;
+        {
+          const py::gil_scoped_release release;
+          const FlightScope scope(flight);
+          c = afsmc::io::plan_comparison(
+              [&](const std::vector<std::string>& o) {
+                return afsmc::io::read_scenario(text, source, o);
+              },
+              overrides, specs, source,
+              [](const afsmc::io::ReadScenario& s) {
+                Flight inspection;  // its channels' names need no Python law
+                inspection.never_flown = true;
+                const FlightScope inspecting(inspection);
+                return afsmc::io::assemble(s);
+              });
+          try {
+            afsmc::io::fly_comparison(c, [&](afsmc::io::ComparedRun& r) {
+              if (fly_recorded(*r.run, flight)) throw Interrupted{};
+            });
+          } catch (const Interrupted&) {
+            interrupted = true;
+          }
+        }
+        if (interrupted) throw *flight.interrupt;
+        if (flight.law_error) throw *flight.law_error;
+        py::list flown;
+        for (afsmc::io::ComparedRun& r : c.runs) {
+          auto scenario = std::make_shared<ScenarioHandle>();
+          scenario->read = std::move(r.scenario);
+          auto run = std::make_shared<RunHandle>();
+          run->scenario = scenario;
+          run->digest = std::move(r.digest);
+          run->run = std::move(r.run);
+          flown.append(py::make_tuple(r.spec, r.overrides, scenario, run));
+        }
+        return py::make_tuple(c.channels, flown);
       },
-      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("spec"),
-      py::arg("channels"));
+      py::arg("text"), py::arg("source"), py::arg("overrides"), py::arg("specs"));
   m.def(
       "check_same_disturbance",
       [](const std::vector<std::tuple<std::string, std::int64_t, std::uint64_t>>& runs) {

@@ -220,8 +220,8 @@ import afsmc
 from afsmc import _afsmc
 s = afsmc.load_scenario("scenarios/paper-nominal.toml")
 s._handle = None
-for f in (lambda: afsmc.run(s), lambda: afsmc.compare(s, ["smc"]),
-          lambda: _afsmc.run(None), lambda: _afsmc.channel_names(None)):
+for f in (lambda: afsmc.run(s), lambda: _afsmc.compare(None, "x", [], ["smc"]),
+          lambda: _afsmc.run(None), lambda: _afsmc.read_scenario(None, "x", [])):
     try:
         f()
         print("accepted")
@@ -304,6 +304,11 @@ def test_compare_holds_only_when_the_disturbance_is_the_same():
     a = c.results["afsmc"]
     assert a._handle.disturbance_columns  # the current's columns
     other = afsmc.run(disturbed, overrides={"simulation.duration_s": 2.0, "simulation.seed": 99})
+    # compare's check is the C++ one (io::check_same_disturbance, called by io::fly_comparison
+    # after each run: tests/io/compare_test.cpp); its digests are those of the recorded rows.
+    digests = {k: r._handle.disturbance_digest for k, r in c.results.items()}
+    assert digests["afsmc"] == digests["smc"]
+    check = afsmc._afsmc.check_same_disturbance
     with pytest.raises(RuntimeError, match="differs between 'afsmc' and 'other'"):
-        afsmc._check_same_disturbance({"afsmc": a, "other": other})
-    afsmc._check_same_disturbance({"afsmc": a, "smc": c.results["smc"]})  # no error
+        check([("afsmc", *digests["afsmc"]), ("other", *other._handle.disturbance_digest)])
+    check([("afsmc", *digests["afsmc"]), ("smc", *digests["smc"])])  # no error
