@@ -100,9 +100,12 @@ include(CMakePackageConfigHelpers)
 install(DIRECTORY include/afsmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY plants/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/afsmc/plants
         FILES_MATCHING PATTERN "*.hpp")
-install(DIRECTORY src/io/afsmc_io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(floor scenario output study plot)
+  install(DIRECTORY src/${floor}/afsmc_io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
 install(DIRECTORY app/afsmc_cli DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS afsmc_core afsmc_sim afsmc_runs afsmc_io afsmc_cli EXPORT afsmcTargets)
+install(TARGETS afsmc_core afsmc_sim afsmc_runs afsmc_scenario afsmc_output afsmc_study afsmc_plot
+                afsmc_io afsmc_cli EXPORT afsmcTargets)
 set(AFSMC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/afsmc)
 install(EXPORT afsmcTargets NAMESPACE afsmc:: DESTINATION ${AFSMC_CMAKE_DIR})
 configure_package_config_file(cmake/afsmcConfig.cmake.in ${PROJECT_BINARY_DIR}/afsmcConfig.cmake

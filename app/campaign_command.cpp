@@ -15,12 +15,14 @@
 #include <thread>
 
 #include "afsmc_io/atomic_file.hpp"
+#include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/campaign_summary.hpp"
 #include "afsmc_io/figures.hpp"
 #include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/scenario_file.hpp"
+#include "afsmc_io/sweep_figures.hpp"
 #include "afsmc_io/sweep_outputs.hpp"
 #include "print_error.hpp"
 #include "process_group.hpp"
@@ -226,8 +228,10 @@ int run_campaign_command(const CampaignCommand& command) {
     const io::CampaignExecution execution{
         threads, group.size(), std::chrono::duration<double>(Clock::now() - start).count(),
         interrupted};
-    const io::FigureReport figures =
-        io::write_campaign_outputs(staging, *campaign, merged, execution, command.figures);
+    io::write_campaign_outputs(staging, *campaign, merged, execution);
+    const io::FigureReport figures = command.figures
+                                         ? io::write_campaign_figures(staging, *campaign, merged)
+                                         : io::FigureReport{};
     folder->publish();
     if (!figures.message.empty()) std::fprintf(stderr, "%s\n", figures.message.c_str());
     figures_failed = !figures.failed.empty();
@@ -301,9 +305,12 @@ int run_sweep_command(const SweepCommand& command) {
       const io::CampaignExecution execution{
           threads, 1, std::chrono::duration<double>(Clock::now() - start).count(),
           g_interrupted.load()};
-      const io::FigureReport f = io::write_campaign_outputs(
-          staging / io::safe_folder_name(command.controllers[k].first, "controller"), *campaigns[k],
-          results[k], execution, command.figures);
+      const fs::path dir =
+          staging / io::safe_folder_name(command.controllers[k].first, "controller");
+      io::write_campaign_outputs(dir, *campaigns[k], results[k], execution);
+      const io::FigureReport f = command.figures
+                                     ? io::write_campaign_figures(dir, *campaigns[k], results[k])
+                                     : io::FigureReport{};
       if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
       figures_failed = figures_failed || !f.failed.empty();
     }

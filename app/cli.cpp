@@ -33,6 +33,7 @@
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/compare.hpp"
 #include "afsmc_io/comparison.hpp"
+#include "afsmc_io/comparison_figures.hpp"
 #include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/figures.hpp"
 #include "afsmc_io/output_folder.hpp"
@@ -283,6 +284,11 @@ std::pair<std::vector<RunSummary>, std::string> compare(io::Comparison c, const 
                                                         io::FigureRenderer* figures) {
   std::vector<RunSummary> runs;
   std::vector<io::ComparisonEntry> entries;
+  // What the overlays say (the plant's channels, actuator limits and references), from the
+  // first controller's run before it flies: every controller's run has the same.
+  const io::FigureOptions overlay =
+      c.runs.empty() ? io::FigureOptions{}
+                     : io::figure_options(c.runs.front().scenario.scenario, *c.runs.front().run);
   io::fly_comparison(c, [&](io::ComparedRun& r) {
     const std::string folder = io::safe_folder_name(r.spec, "controller");
     runs.push_back(run_one(r.scenario, *r.run, file, out / folder, shown / folder, figures));
@@ -294,8 +300,8 @@ std::pair<std::vector<RunSummary>, std::string> compare(io::Comparison c, const 
   io::write_file_atomically(out / "comparison.md", md);
   if (figures) {
     const fs::path dir = out / "figures";
-    figures->add({dir, io::overlay_scripts(dir, c.scenario_name, entries, c.figure_options),
-                  shown / "figures"});
+    figures->add(
+        {dir, io::overlay_scripts(dir, c.scenario_name, entries, overlay), shown / "figures"});
   }
   return {std::move(runs), std::move(md)};
 }

@@ -2,7 +2,7 @@
 # Style checks: clang-format must change nothing (every C++ file tracked by git), and clang-tidy
 # (.clang-tidy, warnings are errors) must be quiet on the library, the plants, the command line,
 # the examples and the Python bindings, two files at a time; the headers of include/afsmc,
-# plants, src/io and app are checked through them (HeaderFilterRegex). The tests are formatted but not tidied.
+# plants, src and app are checked through them (HeaderFilterRegex). The tests are formatted but not tidied.
 #   bash scripts/lint.sh             # everything: ≈ 5.5 min on 2 cores (clang-tidy ≈ 20 s a file)
 #   bash scripts/lint.sh --changed   # what CI runs: clang-format on every file, clang-tidy on the
 #                                    # sources changed since the commit in .ci/tidy-base
@@ -22,7 +22,7 @@ if [ "${1:-}" = "--changed" ]; then
     sources=("${all_sources[@]}")
   else
     mapfile -t changed < <(git diff --name-only "$base" HEAD -- '*.cpp' '*.hpp')
-    if printf '%s\n' "${changed[@]}" | grep -qE '^(include/afsmc|plants|src/io/afsmc_io|app)/.*\.hpp$|^src/io/[^/]*\.hpp$'; then
+    if printf '%s\n' "${changed[@]}" | grep -qE '^(include/afsmc|plants|src|app)/.*\.hpp$'; then
       sources=("${all_sources[@]}")
     else
       sources=()

@@ -20,7 +20,10 @@ add_subdirectory(core)
 add_subdirectory(plant)
 
 add_subdirectory(sim)
-add_subdirectory(io)
+add_subdirectory(scenario)
+add_subdirectory(output)
+add_subdirectory(study)
+add_subdirectory(plot)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 

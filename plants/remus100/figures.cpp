@@ -1,5 +1,6 @@
 // The REMUS 100's figures (its hooks Remus100Plant::run_figures and overlay_plan): those of the
-// paper, Figs. 2–11, and more; compiled with the figures (src/io), whose kit they draw with.
+// paper, Figs. 2–11, and more; compiled with the figures (src/plot, afsmc::plot), whose kit they
+// draw with.
 
 #include "afsmc_io/figures.hpp"
 

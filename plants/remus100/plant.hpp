@@ -8,7 +8,7 @@
 #include "afsmc/plant_list.hpp"
 #include "plants/remus100/config.hpp"
 
-namespace afsmc::io {  // its figure hooks draw with the figures' kit (src/io/figure_kit.hpp)
+namespace afsmc::io {  // its figure hooks draw with the figures' kit (src/plot/figure_kit.hpp)
 struct FigureOptions;
 struct FigureScript;
 struct OverlayPlan;

@@ -305,7 +305,7 @@ def test_compare_holds_only_when_the_disturbance_is_the_same():
     assert a._handle.disturbance_columns  # the current's columns
     other = afsmc.run(disturbed, overrides={"simulation.duration_s": 2.0, "simulation.seed": 99})
     # compare's check is the C++ one (io::check_same_disturbance, called by io::fly_comparison
-    # after each run: tests/io/compare_test.cpp); its digests are those of the recorded rows.
+    # after each run: tests/study/compare_test.cpp); its digests are those of the recorded rows.
     digests = {k: r._handle.disturbance_digest for k, r in c.results.items()}
     assert digests["afsmc"] == digests["smc"]
     check = afsmc._afsmc.check_same_disturbance

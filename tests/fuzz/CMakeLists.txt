@@ -13,20 +13,20 @@ if(NOT AFSMC_FUZZ)
   return()
 endif()
 
-# What the fuzzer reaches, instrumented for coverage (fuzzer-no-link) and sanitized: the
-# scenario reader and writer and every plant's make_run (plants/*/run.cpp: the reader assembles
-# what it reads) compiled again, rather than all of afsmc::io (campaigns, figures, outputs),
-# which the fuzzer never calls and whose build would double the CI step's time.
+# What the fuzzer reaches, instrumented for coverage (fuzzer-no-link) and sanitized: the floor
+# afsmc::scenario (src/scenario: the reader and writer) and every plant's make_run
+# (plants/*/run.cpp: the reader assembles what it reads) compiled again, rather than the floors
+# above it (outputs, studies, figures), which the fuzzer never calls and whose build would double
+# the CI step's time.
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 add_library(afsmc_fuzz_flags INTERFACE)
 target_compile_options(afsmc_fuzz_flags INTERFACE -fsanitize=address,undefined
                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(afsmc_fuzz_flags INTERFACE -fsanitize=address,undefined)
-set(io ${PROJECT_SOURCE_DIR}/src/io)
-file(GLOB fuzz_runs_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plants/*/run.cpp)
-add_library(afsmc_fuzz_io STATIC ${io}/scenario_reader.cpp ${io}/scenario_writer.cpp
-                                 ${io}/text_format.cpp ${fuzz_runs_sources})
+set(io ${PROJECT_SOURCE_DIR}/src/scenario)
+file(GLOB fuzz_io_sources CONFIGURE_DEPENDS ${io}/*.cpp ${PROJECT_SOURCE_DIR}/plants/*/run.cpp)
+add_library(afsmc_fuzz_io STATIC ${fuzz_io_sources})
 target_include_directories(afsmc_fuzz_io PUBLIC ${io})
 target_include_directories(
   afsmc_fuzz_io SYSTEM

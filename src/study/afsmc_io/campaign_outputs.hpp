@@ -6,11 +6,9 @@
 #include <vector>
 
 #include "afsmc_io/campaign.hpp"
-#include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_record.hpp"
 #include "afsmc_io/campaign_results.hpp"
 #include "afsmc_io/campaign_summary.hpp"
-#include "afsmc_io/figures.hpp"
 
 namespace afsmc::io {
 
@@ -55,10 +53,9 @@ struct CampaignExecution {
 [[nodiscard]] std::string envelope_csv(const Campaign& campaign, const CampaignResults& results);
 
 //! Writes runs.csv, summary.json, summary.md and envelope.csv into `dir` (created if needed;
-//! each file complete or not at all) and, when `figures`, renders campaign_figure_scripts into
-//! dir/figures (gnuplot). Returns the figure report (empty without figures).
-FigureReport write_campaign_outputs(const std::filesystem::path& dir, const Campaign& campaign,
-                                    const CampaignResults& results,
-                                    const CampaignExecution& execution, bool figures);
+//! each file complete or not at all); its figures are write_campaign_figures'
+//! (afsmc_io/campaign_figures.hpp).
+void write_campaign_outputs(const std::filesystem::path& dir, const Campaign& campaign,
+                            const CampaignResults& results, const CampaignExecution& execution);
 
 }  // namespace afsmc::io

@@ -2,7 +2,7 @@
 
 // What figure scripts are drawn with: the series of a run's figure folder packed into gnuplot
 // datablocks, a figure against time, an actuator figure, the actuator spectra, common.gp; and
-// what a comparison's overlays plot. Private to the figures (src/io) and to the plants' figure
+// what a comparison's overlays plot. Private to the figures (src/plot) and to the plants' figure
 // hooks (plants/NAME/figures.cpp, compiled with them): nothing here names a plant.
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // docs/outputs.md documents what the program writes: its metrics table is generated from the
 // declarations (metric_fields) and must equal them; a drift fails here. To rewrite the table:
-//   AFSMC_UPDATE_DOCS=1 build/bin/io_tests --gtest_filter='OutputsDoc.*'
+//   AFSMC_UPDATE_DOCS=1 build/bin/output_tests --gtest_filter='OutputsDoc.*'
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -42,7 +42,7 @@ void expect_generated(const std::string& name, const std::string& table) {
   }
   EXPECT_EQ(written, table) << "docs/outputs.md's table " << name
                             << " has drifted; rewrite it with AFSMC_UPDATE_DOCS=1 "
-                               "build/bin/io_tests --gtest_filter='OutputsDoc.*'";
+                               "build/bin/output_tests --gtest_filter='OutputsDoc.*'";
 }
 
 std::unique_ptr<afsmc::sim::Run> paper_nominal() {

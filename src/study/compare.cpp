@@ -16,7 +16,6 @@ Comparison plan_comparison(const ScenarioReader& read, const std::vector<std::st
     const std::unique_ptr<sim::Run> run = inspect(base);
     for (std::size_t k = 0; k < run->channel_count(); ++k)
       c.channels.push_back(run->channel(k).name);
-    c.figure_options = figure_options(base.scenario, *run);
   }
   for (const std::string& spec : specs) {
     ComparedRun r;

@@ -425,4 +425,9 @@ std::vector<FigureScript> campaign_figure_scripts(const Campaign& campaign,
   return scripts;
 }
 
+FigureReport write_campaign_figures(const std::filesystem::path& dir, const Campaign& campaign,
+                                    const CampaignResults& results) {
+  return render_figure_scripts(dir / "figures", campaign_figure_scripts(campaign, results));
+}
+
 }  // namespace afsmc::io

@@ -11,7 +11,6 @@
 #include "afsmc/math/angle.hpp"
 #include "afsmc_io/atomic_file.hpp"
 #include "afsmc_io/buffered_file.hpp"
-#include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
 #include "afsmc_io/envelope.hpp"
 #include "afsmc_io/metric_fields.hpp"
@@ -299,9 +298,8 @@ std::string envelope_csv(const Campaign& campaign, const CampaignResults& result
   return out;
 }
 
-FigureReport write_campaign_outputs(const std::filesystem::path& dir, const Campaign& campaign,
-                                    const CampaignResults& results,
-                                    const CampaignExecution& execution, bool figures) {
+void write_campaign_outputs(const std::filesystem::path& dir, const Campaign& campaign,
+                            const CampaignResults& results, const CampaignExecution& execution) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(fmt::format("cannot create {}: {}", dir.string(), ec.message()));
@@ -320,8 +318,6 @@ FigureReport write_campaign_outputs(const std::filesystem::path& dir, const Camp
   } else {
     std::filesystem::remove(dir / "envelope.csv", ec);  // a stale one must not pass for this
   }
-  if (!figures) return {};
-  return render_figure_scripts(dir / "figures", campaign_figure_scripts(campaign, results));
 }
 
 }  // namespace afsmc::io

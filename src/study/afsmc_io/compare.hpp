@@ -10,7 +10,6 @@
 #include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/comparison.hpp"
 #include "afsmc_io/comparison_plan.hpp"
-#include "afsmc_io/figures.hpp"
 #include "afsmc_io/scenario_file.hpp"
 
 namespace afsmc::io {
@@ -32,7 +31,6 @@ struct ComparedRun {
 struct Comparison {
   std::string scenario_name;          //!< the scenario's name, else the fallback name
   std::vector<std::string> channels;  //!< the channels of its run, in order
-  FigureOptions figure_options;       //!< of its run: what the overlays say
   std::vector<ComparedRun> runs;      //!< one per spec, in their order
 };
 
@@ -40,7 +38,7 @@ struct Comparison {
 using RunAssembler = std::function<std::unique_ptr<sim::Run>(const ReadScenario&)>;
 
 //! Reads the scenario (read(overrides)) and assembles its run with `inspect` (never flown: its
-//! channels and figure options), then every spec's scenario and run (io::assemble; none flown):
+//! channels), then every spec's scenario and run (io::assemble; none flown):
 //! a bad spec or key fails here (ScenarioError, controller_overrides), before anything is flown
 //! or written. `specs` as controller_specs gives them; `fallback_name` names a scenario without
 //! a name (e.g. its file's stem).

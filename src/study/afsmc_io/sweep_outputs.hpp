@@ -6,7 +6,6 @@
 
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_results.hpp"
-#include "afsmc_io/figures.hpp"
 
 namespace afsmc::io {
 
@@ -50,12 +49,15 @@ struct SweepCell {
 [[nodiscard]] std::string sweep_envelope_markdown(const std::string& scenario,
                                                   const std::vector<SweepEntry>& entries);
 
-//! The figures of a sweep, meant for OUT/figures/: per controller heat maps of the pass rate and
-//! of the mean of `metric` (a sweep_metrics() name) over a 2-axis grid (heatmap_CONTROLLER), or
-//! for a 1-axis grid one figure of the pass rate and the metric of every controller against the
-//! axis (pass_rate).
-[[nodiscard]] std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
-                                                             const std::vector<SweepEntry>& entries,
-                                                             const std::string& metric);
+//! The grid axes of a sweep's campaign: the points of its first grid_axes() keys.
+[[nodiscard]] std::vector<const std::vector<double>*> sweep_axes(const Campaign& campaign);
+//! A cell's pass rate: passed / runs (NaN without runs).
+[[nodiscard]] double pass_rate(const SweepCell& cell);
+//! The runs an entry flew.
+[[nodiscard]] std::int64_t flown_runs(const SweepEntry& entry);
+//! Throws std::invalid_argument unless the entry has a grid campaign and its results.
+void check_sweep_entry(const SweepEntry& entry);
+//! The campaign metric of a sweep metric's name (std::invalid_argument when there is none).
+[[nodiscard]] const CampaignMetric& sweep_metric(const Campaign& campaign, const std::string& name);
 
 }  // namespace afsmc::io

@@ -43,7 +43,6 @@ TEST(Compare, PlansEverySpecBeforeAnyFliesWithTheOverridesThatFlyIt) {
     ASSERT_NE(r.run, nullptr);
     EXPECT_EQ(r.run->rows(), 0) << "planned, not flown";
   }
-  EXPECT_EQ(c.figure_options.channels.size(), 2U);
   // A bad spec fails in the plan, blamed on --controllers.
   try {
     (void)afsmc::io::plan_comparison(reader(kDisturbed), kShort, {"afsmc", "smc/bogus"}, "x");

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "afsmc/make_run.hpp"
-#include "afsmc_io/comparison.hpp"
+#include "afsmc_io/comparison_figures.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "gnuplot_script.hpp"
 

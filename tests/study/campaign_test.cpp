@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "afsmc_io/campaign_figures.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/campaign_runner.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
@@ -254,29 +253,6 @@ TEST(Campaign, PassRateByDrawnValueAndTheFailedRunsWithTheirDraws) {
   EXPECT_NE(json.find("\"pass_rate\": [{\"lo\": -0.1, "), std::string::npos) << json;
 }
 
-// One scatter figure per --vary key: every flown run's drawn value and metrics, passed runs apart
-// from the others; a rejected draw is not plotted.
-TEST(CampaignFigures, OneScatterPerVaryKeyWithEveryFlownRun) {
-  const Campaign c(
-      short_campaign(12, {"depth.k1=uniform(-0.1,0.3)", "current.max_mps=choice(0.6,0.9)"}));
-  const auto results = afsmc::io::run_campaign(c, {0, 12}, {2});
-  const auto scripts = afsmc::io::campaign_figure_scripts(c, results);
-  std::size_t scatters = 0;
-  for (const auto& s : scripts) {
-    if (!s.name.starts_with("scatter_")) continue;
-    ++scatters;
-    const auto fail = s.text.find("$fail << EOD\n"), end = s.text.find("EOD\n", fail + 12);
-    ASSERT_NE(fail, std::string::npos) << s.text;
-    std::size_t lines = 0;
-    for (std::size_t p = s.text.find('\n', fail) + 1; p < end; p = s.text.find('\n', p) + 1)
-      ++lines;
-    const auto summary = afsmc::io::summarize_campaign(results);
-    EXPECT_EQ(static_cast<std::int64_t>(lines), summary.finished + summary.diverged) << s.name;
-    EXPECT_NE(s.text.find("set output 'scatter_"), std::string::npos);
-  }
-  EXPECT_EQ(scatters, 2U);
-}
-
 TEST(Campaign, SummaryJsonListsTheFirstThousandFailedRunsOnly) {
   // 1003 runs of 0.2 s: none reaches 10 m, so every one fails its acceptance.
   CampaignOptions o = short_campaign(1003);
@@ -366,7 +342,6 @@ struct BenchmarkCampaign {
   const char* vary;
   const char* metrics;   // runs.csv's metric columns
   const char* envelope;  // envelope.csv's header
-  const char* figures;   // the figure names, in order
   const char* duration;  // a --set of the run's length
 };
 
@@ -415,10 +390,6 @@ TEST_P(BenchmarkCampaigns, RecordTheirOwnChannelsDeterministically) {
   auto other = afsmc::io::run_campaign(remus, {6, 7}, {1});
   EXPECT_THROW(other.merge(afsmc::io::CampaignResults::decode(bytes)), std::invalid_argument);
 
-  std::string names;
-  for (const auto& f : afsmc::io::campaign_figure_scripts(c, one))
-    names += (names.empty() ? "" : " ") + f.name;
-  EXPECT_EQ(names, b.figures);
   const auto summary = afsmc::io::summarize_campaign(one, c.vary());
   EXPECT_EQ(summary.metrics.size(), c.metrics().size());
   EXPECT_EQ(summary.finished, 6);
@@ -433,13 +404,12 @@ INSTANTIATE_TEST_SUITE_P(
             "position_actuator_variation_N_m_per_s,position_high_frequency_power_N2_m2,"
             "position_saturation_fraction,final_position_error_m",
             "t,r_m_min,r_m_p5,r_m_p50,r_m_p95,r_m_max,runs,quantile_runs",
-            "common histograms_position scatter_1 envelope_position", "simulation.duration_s=5"},
+            "simulation.duration_s=5"},
         BenchmarkCampaign{"cart-pole.toml", "cart_pole.theta0_deg=uniform(-15,15)",
                           "cart_iae_m_s,cart_settling_time_s,cart_steady_state_error_m,"
                           "cart_actuator_variation_N_per_s,cart_high_frequency_power_N2,"
                           "cart_saturation_fraction,final_cart_error_m,final_theta_deg",
                           "t,x_m_min,x_m_p5,x_m_p50,x_m_p95,x_m_max,runs,quantile_runs",
-                          "common histograms_cart scatter_1 envelope_cart",
                           "simulation.duration_s=5"},
         BenchmarkCampaign{
             "tora.toml", "tora.xi0_nd=uniform(0.5,1.5)",
@@ -447,7 +417,7 @@ INSTANTIATE_TEST_SUITE_P(
             "platform_actuator_variation_nd_per_s,platform_high_frequency_power_nd2,"
             "platform_saturation_fraction,final_platform_error_nd",
             "t,xi_nd_min,xi_nd_p5,xi_nd_p50,xi_nd_p95,xi_nd_max,runs,quantile_runs",
-            "common histograms_platform scatter_1 envelope_platform", "simulation.duration_s=20"}));
+            "simulation.duration_s=20"}));
 
 TEST(EnvelopeAccumulator, ExactMinMaxOverAllRunsQuantilesOverTheFirstIndicesAnyOrder) {
   constexpr std::int64_t n = afsmc::io::EnvelopeAccumulator::kQuantileRuns + 500;

@@ -3,7 +3,7 @@
 // same binary is bit-reproducible; the tolerance absorbs compiler differences between the Release
 // and the sanitizer builds). The paper and robust cases must also pass the acceptance of the
 // paper reproduction. Refresh one stored summary, after a deliberate change, with
-//   AFSMC_UPDATE_REGRESSION=NAME build/bin/io_tests --gtest_filter='*ShippedScenarios*'
+//   AFSMC_UPDATE_REGRESSION=NAME build/bin/output_tests --gtest_filter='*ShippedScenarios*'
 // (NAME: the scenario's file name without .toml): it prints what changed, key by key, and still
 // requires the acceptance.
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <vector>
 
 #include "afsmc_io/campaign.hpp"
@@ -17,5 +18,10 @@ namespace afsmc::io {
 //! the base scenario's reference when no --vary key changes it).
 [[nodiscard]] std::vector<FigureScript> campaign_figure_scripts(const Campaign& campaign,
                                                                 const CampaignResults& results);
+
+//! Renders campaign_figure_scripts into dir/figures (gnuplot; dir holds the campaign's outputs,
+//! write_campaign_outputs). Returns the figure report.
+FigureReport write_campaign_figures(const std::filesystem::path& dir, const Campaign& campaign,
+                                    const CampaignResults& results);
 
 }  // namespace afsmc::io

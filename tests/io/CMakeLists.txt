@@ -1,2 +1,0 @@
-file(GLOB io_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-afsmc_add_test(io_tests SOURCES ${io_test_sources} LIBS afsmc::io)
