@@ -3,7 +3,7 @@ project(afsmc VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Adaptive fuzzy sliding mode control of under-actuated nonlinear systems")
 
 option(AFSMC_BUILD_TESTS "Build the unit tests" ON)
-option(AFSMC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(AFSMC_BUILD_TIMINGS "Build the timings (Google Benchmark: timings/)" ON)
 option(AFSMC_BUILD_EXAMPLES "Build the numbered examples (run as tests)" ON)
 option(AFSMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AFSMC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
@@ -85,8 +85,8 @@ if(AFSMC_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
-if(AFSMC_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
+if(AFSMC_BUILD_TIMINGS)
+  add_subdirectory(timings)
 endif()
 
 if(AFSMC_PYTHON)

@@ -241,7 +241,7 @@ std::string points(int n) {
 }
 
 // Before: quadratic (each element's source copied the whole "--set …" text; 20 000 points 60 s).
-// The time is measured by bench_sim's BM_ReadListOverride (200 000 points: 0.42 s in Release).
+// The time is measured by timing_sim's BM_ReadListOverride (200 000 points: 0.42 s in Release).
 TEST(BadInput, ALongListOverrideIsReadWhole) {
   constexpr int kPoints = 20000;
   const std::string o = "depth.reference.points_m=" + points(kPoints);

@@ -150,7 +150,7 @@ class SampledLoop {
     return recorded_;
   }
 
-  //! Whether the actuator spectra are kept (on by default; 6–8 % of a run's time, bench_core
+  //! Whether the actuator spectra are kept (on by default; 6–8 % of a run's time, timing_core
   //! BM_WelchSpectrum200s). Off, spectrum() has no segments. Before the first step only
   //! (std::logic_error after).
   void keep_spectra(bool on) {

@@ -7,7 +7,7 @@
 //     second — target ≥ 10 000× real time;
 //   - campaign throughput (runs/s) of paper-disturbed on 1 and 2 threads — target speed-up ≥ 1.8×;
 //   - how the cost grows with the run length (50, 200, 800 s) and the run count (8, 32, 128).
-// Run: build/bin/bench_sim --benchmark_min_time=0.5
+// Run: build/bin/timing_sim --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 

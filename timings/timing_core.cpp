@@ -1,5 +1,5 @@
 // Controller hot path: one AFSMC channel step (6 rules, the paper's setup), fuzzy inference,
-// the pitch surface, the SMC step, and an actuator spectrum over a run. Run: build/bin/bench_core
+// the pitch surface, the SMC step, and an actuator spectrum over a run. Run: build/bin/timing_core
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // The REMUS 100 plant's hot path: one derivative, one Boost.Odeint RK4 step on the fixed-size
 // state (fins and current held), the fin actuator and the ocean current. Targets: ≤ 150 ns per
-// derivative, ≤ 1 µs per RK4 step. Run: build/bin/bench_plant
+// derivative, ≤ 1 µs per RK4 step. Run: build/bin/timing_plant
 #include <benchmark/benchmark.h>
 
 #include <boost/numeric/odeint.hpp>
