@@ -1,8 +1,11 @@
 // The typed schema: one declaration per key drives the reader, --set, the resolved writer, the
 // key reference (docs/scenarios.md) and the checks; every rejection names its source and the
 // full key path, also when it is the core that rejects the value.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -242,38 +245,66 @@ class NumericKeys final : public afsmc::schema::Visitor {
 
 // Every declared bound is enforced: a value just outside it is rejected, naming the key. And the
 // schema is no looser than the core: a value just inside it is accepted by the core too, or the
-// rejection names the key (so a user is never told "u_max" for "vehicle.fin_limit_deg").
-TEST(Schema, EveryDeclaredBoundIsEnforcedAndAgreesWithTheCore) {
-  Scenario s;
-  NumericKeys collect;
-  describe(collect, s);
-  ASSERT_GT(collect.keys.size(), 50U);
+// rejection names a key of the scenario (so a user is never told "u_max" for
+// "vehicle.fin_limit_deg"). For
+// every plant of the registry, each channel flown by every built-in law in turn (the keys
+// active for that law: its own table included).
+TEST(Schema, EveryDeclaredBoundIsEnforcedAndAgreesWithTheCoreForEveryPlantAndLaw) {
   int outside = 0, inside = 0;
-  for (const auto& [path, bound] : collect.keys) {
-    const auto set = [&](double v) { return path + "=" + afsmc::schema::shortest(v); };
-    for (const double lo_or_hi : {bound.lo, bound.hi}) {
-      if (!std::isfinite(lo_or_hi)) continue;
-      const bool lower = lo_or_hi == bound.lo;
-      const double step = std::max(1e-3, 1e-3 * std::abs(lo_or_hi));
-      const double out = bound.admits(lo_or_hi) ? lo_or_hi + (lower ? -step : step) : lo_or_hi;
-      try {
-        (void)afsmc::io::read_scenario("", "bounds.toml", {set(out)});
-        ADD_FAILURE() << path << " = " << out << " accepted outside its bound";
-      } catch (const ScenarioError& e) {
-        EXPECT_EQ(e.key(), path) << e.what();
-        ++outside;
+  for (const afsmc::PlantId plant : afsmc::kPlantIds) {
+    const std::string plant_set = fmt::format("plant={}", afsmc::kPlants.name(plant));
+    std::vector<std::string> channels;
+    {
+      const auto run =
+          afsmc::io::assemble(afsmc::io::read_scenario("", "bounds.toml", {plant_set}));
+      for (std::size_t c = 0; c < run->channel_count(); ++c)
+        channels.push_back(run->channel(c).name);
+    }
+    for (const std::string_view law : afsmc::BuiltinLaws::names) {
+      std::vector<std::string> base{plant_set};
+      for (const std::string& c : channels)
+        base.push_back(fmt::format("{}.controller={}", c, law));
+      SCOPED_TRACE(fmt::format("{}", fmt::join(base, " ")));
+      Scenario s = afsmc::io::read_scenario("", "bounds.toml", base).scenario;
+      NumericKeys collect;
+      describe(collect, s);
+      ASSERT_GT(collect.keys.size(), 10U);
+      for (const auto& [path, bound] : collect.keys) {
+        const auto with = [&](double v) {
+          std::vector<std::string> sets = base;
+          sets.push_back(path + "=" + afsmc::schema::shortest(v));
+          return sets;
+        };
+        for (const double lo_or_hi : {bound.lo, bound.hi}) {
+          if (!std::isfinite(lo_or_hi)) continue;
+          const bool lower = lo_or_hi == bound.lo;
+          const double step = std::max(1e-3, 1e-3 * std::abs(lo_or_hi));
+          const double out = bound.admits(lo_or_hi) ? lo_or_hi + (lower ? -step : step) : lo_or_hi;
+          try {
+            (void)afsmc::io::read_scenario("", "bounds.toml", with(out));
+            ADD_FAILURE() << path << " = " << out << " accepted outside its bound";
+          } catch (const ScenarioError& e) {
+            EXPECT_EQ(e.key(), path) << e.what();
+            ++outside;
+          }
+          const double in = bound.admits(lo_or_hi) ? lo_or_hi : lo_or_hi + (lower ? step : -step);
+          try {
+            (void)afsmc::io::assemble(afsmc::io::read_scenario("", "bounds.toml", with(in)));
+          } catch (const ScenarioError& e) {
+            // Blamed on the key, or on the key it contradicts (the ball must start on the beam:
+            // r0_m when beam_length_m shrinks), never on a name the scenario does not have.
+            const bool declared = e.key().rfind(path, 0) == 0 ||
+                                  std::any_of(collect.keys.begin(), collect.keys.end(),
+                                              [&](const auto& k) { return k.path == e.key(); });
+            EXPECT_TRUE(declared) << path << " = " << in << ": " << e.what();
+          }
+          ++inside;
+        }
       }
-      const double in = bound.admits(lo_or_hi) ? lo_or_hi : lo_or_hi + (lower ? step : -step);
-      try {
-        (void)afsmc::io::assemble(afsmc::io::read_scenario("", "bounds.toml", {set(in)}));
-      } catch (const ScenarioError& e) {
-        EXPECT_EQ(e.key().rfind(path, 0), 0U) << set(in) << ": " << e.what();
-      }
-      ++inside;
     }
   }
-  EXPECT_GT(outside, 30);
-  EXPECT_GT(inside, 30);
+  EXPECT_GT(outside, 300);
+  EXPECT_GT(inside, 300);
 }
 
 }  // namespace
