@@ -90,27 +90,6 @@ struct Progress {
   }
 };
 
-//! Finds one number of a law's report (e.g. "final_kappa"), at its top level.
-class ReportedNumber final : public ReportSink {
- public:
-  explicit ReportedNumber(std::string_view key) : key_(key) {}
-  void number(std::string_view key, double value) override {
-    if (depth_ == 0 && key == key_) value_ = value;
-  }
-  void integer(std::string_view, std::int64_t) override {}
-  void boolean(std::string_view, bool) override {}
-  void text(std::string_view, std::string_view) override {}
-  void numbers(std::string_view, std::span<const double>) override {}
-  void begin_object(std::string_view) override { ++depth_; }
-  void end_object() override { --depth_; }
-  [[nodiscard]] double value() const noexcept { return value_; }
-
- private:
-  std::string_view key_;
-  int depth_ = 0;
-  double value_ = std::numeric_limits<double>::quiet_NaN();
-};
-
 struct RunSummary {
   std::string name;
   RunStatus status;
@@ -189,9 +168,7 @@ RunSummary run_one(const io::ReadScenario& read, sim::Run& run, const fs::path& 
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
     r.channels.push_back(run.channel(c));
     r.metrics.push_back(run.metrics(c));
-    ReportedNumber kappa("final_kappa");
-    run.report(c, kappa);
-    r.final_kappa.push_back(kappa.value());
+    r.final_kappa.push_back(run.law(c).final_switching_gain);
   }
   std::string verdict;
   for (const io::ChannelAcceptance& c : r.acceptance.channels)

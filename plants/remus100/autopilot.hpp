@@ -48,6 +48,10 @@ class Autopilot {
   [[nodiscard]] sim::SlidingSpec sliding_spec(std::size_t channel) const {
     return (channel == Vehicle::depth ? depth_.law() : heading_.law()).sliding_spec("rad/s");
   }
+  //! Channel c's law and its columns by role (sim::Run::law).
+  [[nodiscard]] sim::LawSummary law_summary(std::size_t channel) const {
+    return (channel == Vehicle::depth ? depth_.law() : heading_.law()).summary();
+  }
 
   [[nodiscard]] const DepthChannel& depth() const noexcept { return depth_; }
   [[nodiscard]] const HeadingChannel& heading() const noexcept { return heading_; }

@@ -39,7 +39,6 @@ using io::reference_of;
 using io::reference_suffix;
 using io::Series;
 using io::SeriesPlan;
-using io::singleton_columns;
 using io::spectrum_figure;
 using io::time_figure;
 using io::TimeCurve;
@@ -63,6 +62,12 @@ double band(const FigureOptions& o, std::size_t c) {
   return c < o.channels.size() ? o.channels[c].band : std::numeric_limits<double>::quiet_NaN();
 }
 
+//! Channel c's law (its columns by role); none when the run has no such channel.
+const sim::LawSummary& law_of(const FigureOptions& o, std::size_t c) {
+  static const sim::LawSummary kNone;
+  return c < o.channels.size() ? o.channels[c].law : kNone;
+}
+
 //! The fins' amplitude limit (that of the first channel's: both fins share it), for common.gp.
 std::string fin_limit(const FigureOptions& o) {
   return fmt::format("afsmc_fin_limit = {}  # the fins' amplitude limit [°]; NaN: none drawn\n",
@@ -73,7 +78,7 @@ std::string fin_limit(const FigureOptions& o) {
 
 //! The series of its figures: depth and heading with their references, the fins, the path, the
 //! current, the law's columns and the attitude, the singletons of each channel.
-SeriesPlan plan_series(const std::vector<std::string>& columns) {
+SeriesPlan plan_series(const std::vector<std::string>& columns, const FigureOptions& o) {
   const auto has = [&](const char* name) {
     return std::find(columns.begin(), columns.end(), name) != columns.end();
   };
@@ -132,14 +137,20 @@ SeriesPlan plan_series(const std::vector<std::string>& columns) {
     if (has(c)) current.push_back({c, fmt::format("({})", col(c)), fmt::format("{} [m/s]", c)});
   plan.add_group(std::move(current));
   std::vector<Series> law;
-  for (const char* c : {"s_pitch", "s_yaw", "v_pitch", "v_yaw", "kappa_pitch", "kappa_yaw"})
-    if (has(c)) law.push_back({c, fmt::format("({})", col(c)), c});
+  for (const auto role :
+       {&sim::LawSummary::sliding, &sim::LawSummary::lyapunov, &sim::LawSummary::switching_gain})
+    for (std::size_t c = 0; c < 2; ++c) {
+      const std::string& name = law_of(o, c).*role;
+      if (!name.empty() && has(name.c_str()))
+        law.push_back({name, fmt::format("({})", col(name)), name});
+    }
   for (const char* c : {"phi", "theta"})
     if (has(c)) law.push_back({c, deg_of(c), fmt::format("{} [°]", c)});
   plan.add_group(std::move(law));
-  for (const char* channel : {"pitch", "yaw"}) {
+  for (std::size_t channel = 0; channel < 2; ++channel) {
     std::vector<Series> group;
-    for (const auto& [k, c] : singleton_columns(columns, channel)) {
+    for (const std::string& c : law_of(o, channel).singletons) {
+      if (!has(c.c_str())) continue;
       group.push_back({c, fmt::format("({})", col(c)), c});
       if (group.size() == SeriesPlan::kPerBlock) plan.add_group(std::exchange(group, {}));
     }
@@ -239,10 +250,11 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
       {"rudders δ_r [°]", "", {{"delta_r", "with lines ls 1 lw 1", "δ_r"}}, true},
       {"sliding variables s [rad/s]",
        "set xzeroaxis lt -1 lw 0.5\n",
-       {{"s_pitch", kLine, "pitch"}, {"s_yaw", kLine, "yaw"}}},
+       {{law_of(o, 0).sliding, kLine, "pitch"}, {law_of(o, 1).sliding, kLine, "yaw"}}},
       {"switching gains κ̂ [rad]",
        "",
-       {{"kappa_pitch", kLine, "κ̂ pitch"}, {"kappa_yaw", kLine, "κ̂ yaw"}}},
+       {{law_of(o, 0).switching_gain, kLine, "κ̂ pitch"},
+        {law_of(o, 1).switching_gain, kLine, "κ̂ yaw"}}},
       {"attitude [°]",
        "set xzeroaxis lt -1 lw 0.5\n",
        {{"phi", kLine, "roll φ"}, {"theta", kLine, "pitch θ"}}},
@@ -302,7 +314,7 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
 
 std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::string>& columns,
                                                          const io::FigureOptions& options) {
-  const SeriesPlan plan = plan_series(columns);
+  const SeriesPlan plan = plan_series(columns, options);
   std::vector<FigureScript> scripts;
   if (plan.blocks().empty()) return scripts;
   const FigureOptions& o = options;
@@ -332,8 +344,8 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
                                 "sliding variables, pitch Eq. (80) and yaw Eq. (86)",
                                 heading_text(o, "sliding variables"), "sliding variable s [rad/s]",
                                 "set xzeroaxis lt -1 lw 0.5\n",
-                                {{"s_pitch", kLine, "pitch (depth), Eq. (80)"},
-                                 {"s_yaw", kLine, "yaw (heading), Eq. (86)"}}));
+                                {{law_of(o, 0).sliding, kLine, "pitch (depth), Eq. (80)"},
+                                 {law_of(o, 1).sliding, kLine, "yaw (heading), Eq. (86)"}}));
   {
     // Vₛ = ½s² on a log scale, with ½Φ² of each channel's band: where the run slides.
     std::string bands = "set logscale y\nset format y '10^{%T}'\n";
@@ -358,16 +370,20 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
                             ? std::string("Lyapunov Vₛ = ½s²")
                             : "Lyapunov Vₛ = ½s² (dashed: ½Φ² of the band, " + band_text + ")"),
         "Vₛ = ½s² [rad²/s²] (log scale)", bands,
-        {{"v_pitch", kLine, "pitch (depth)"}, {"v_yaw", kLine, "yaw (heading)"}}));
+        {{law_of(o, 0).lyapunov, kLine, "pitch (depth)"},
+         {law_of(o, 1).lyapunov, kLine, "yaw (heading)"}}));
   }
-  figures.push_back(time_figure(
-      plan, "adaptive_gains", "adapted switching gains κ̂, Eq. (56)",
-      heading_text(o, "adapted switching gains κ̂"), "switching gain κ̂ [rad]", "",
-      {{"kappa_pitch", kLine, "κ̂ pitch (depth)"}, {"kappa_yaw", kLine, "κ̂ yaw (heading)"}}));
-  for (const char* channel : {"pitch", "yaw"}) {
+  figures.push_back(time_figure(plan, "adaptive_gains", "adapted switching gains κ̂, Eq. (56)",
+                                heading_text(o, "adapted switching gains κ̂"),
+                                "switching gain κ̂ [rad]", "",
+                                {{law_of(o, 0).switching_gain, kLine, "κ̂ pitch (depth)"},
+                                 {law_of(o, 1).switching_gain, kLine, "κ̂ yaw (heading)"}}));
+  for (std::size_t c = 0; c < 2; ++c) {
+    const char* channel = c == 0 ? "pitch" : "yaw";
     std::vector<TimeCurve> curves;
-    for (const auto& [k, c] : singleton_columns(columns, channel))
-      curves.push_back({c, kLine, fmt::format("b̂_{{{}}}", k + 1)});
+    const std::vector<std::string>& singletons = law_of(o, c).singletons;
+    for (std::size_t k = 0; k < singletons.size(); ++k)
+      curves.push_back({singletons[k], kLine, fmt::format("b̂_{{{}}}", k + 1)});
     const std::string name = fmt::format("singletons_{}", channel);
     const std::string which =
         std::string_view(channel) == "pitch" ? "pitch (depth)" : "yaw (heading)";

@@ -44,23 +44,6 @@ std::string deg_of(std::string_view name) {
   return fmt::format("(deg({}))", col(name));
 }
 
-//! The columns "b_<channel>_<k>" (k a decimal index), ordered by k.
-std::vector<std::pair<unsigned long, std::string>> singleton_columns(
-    const std::vector<std::string>& columns, std::string_view channel) {
-  const std::string prefix = fmt::format("b_{}_", channel);
-  std::vector<std::pair<unsigned long, std::string>> found;
-  for (const auto& c : columns) {
-    if (c.size() <= prefix.size() || c.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = c.substr(prefix.size());
-    if (digits.size() > 9 ||
-        !std::all_of(digits.begin(), digits.end(), [](char d) { return d >= '0' && d <= '9'; }))
-      continue;
-    found.emplace_back(std::stoul(digits), c);
-  }
-  std::sort(found.begin(), found.end());
-  return found;
-}
-
 // The figures.
 
 //! "TITLE: what" (or "what"), for a noenhanced title.

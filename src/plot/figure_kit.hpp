@@ -62,10 +62,6 @@ class SeriesPlan {
 [[nodiscard]] std::string col(std::string_view name);
 [[nodiscard]] std::string deg_of(std::string_view name);
 
-//! The columns "b_<channel>_<k>" (k a decimal index), ordered by k.
-[[nodiscard]] std::vector<std::pair<unsigned long, std::string>> singleton_columns(
-    const std::vector<std::string>& columns, std::string_view channel);
-
 //! An actuator figure (a fin, a force, a torque): actual column, command column, symbols
 //! (enhanced text), name, figure, caption; the gnuplot variable of its amplitude limit, the unit
 //! shown, and whether it is an angle (shown in degrees).

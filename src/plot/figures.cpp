@@ -100,13 +100,13 @@ SeriesPlan plan_series(const std::vector<std::string>& columns, const FigureOpti
     }
     plan.add_group(std::move(group));
     std::vector<Series> law;
-    for (const char* prefix : {"s_", "v_", "kappa_"}) {
-      const std::string name = prefix + c.suffix;
-      if (has(name)) law.push_back({name, fmt::format("({})", col(name)), name});
-    }
+    for (const std::string* name : {&c.law.sliding, &c.law.lyapunov, &c.law.switching_gain})
+      if (!name->empty() && has(*name))
+        law.push_back({*name, fmt::format("({})", col(*name)), *name});
     plan.add_group(std::move(law));
     std::vector<Series> group_b;
-    for (const auto& [k, name] : singleton_columns(columns, c.suffix)) {
+    for (const std::string& name : c.law.singletons) {
+      if (!has(name)) continue;
       group_b.push_back({name, fmt::format("({})", col(name)), name});
       if (group_b.size() == SeriesPlan::kPerBlock) plan.add_group(std::exchange(group_b, {}));
     }
@@ -132,7 +132,6 @@ std::string channel_limits(const FigureOptions& options) {
 //! actuator (as the fins: whole run, zoomed window, limits), s, Vₛ = ½s² with its band, κ̂, B̂;
 //! then the actuator spectra.
 std::vector<std::optional<FigureScript>> channel_figures(const SeriesPlan& plan,
-                                                         const std::vector<std::string>& columns,
                                                          const FigureOptions& o) {
   std::vector<std::optional<FigureScript>> figures;
   const std::vector<Fin> fins = fins_of(o);
@@ -157,11 +156,10 @@ std::vector<std::optional<FigureScript>> channel_figures(const SeriesPlan& plan,
            {i.name + "_d", kReference, fmt::format("asked by φ₁ (Eq. (21)), {}_d", i.symbol)}}));
     }
     if (c < fins.size()) figures.push_back(fin_figure(plan, fins[c], o));
-    const std::string& x = ch.suffix;
     figures.push_back(time_figure(plan, "sliding", "the sliding variable s of Eq. (31)",
                                   heading_text(o, "sliding variable s, Eq. (31)"),
                                   fmt::format("sliding variable s [{}]", ch.s_unit),
-                                  "set xzeroaxis lt -1 lw 0.5\n", {{"s_" + x, kLine, "s"}}));
+                                  "set xzeroaxis lt -1 lw 0.5\n", {{ch.law.sliding, kLine, "s"}}));
     std::string bands = "set logscale y\nset format y '10^{%T}'\n";
     std::string band_text;
     if (std::isfinite(ch.band) && ch.band > 0.0) {
@@ -171,18 +169,19 @@ std::vector<std::optional<FigureScript>> channel_figures(const SeriesPlan& plan,
           gp::number(0.5 * ch.band * ch.band));
       band_text = fmt::format(" (dashed: ½Φ² of the band, Φ = {})", gp::number(ch.band));
     }
-    figures.push_back(time_figure(
-        plan, "lyapunov", "Vₛ = ½s², the measurable part of the Lyapunov function Eq. (57)",
-        heading_text(o, "Lyapunov Vₛ = ½s²" + band_text),
-        fmt::format("Vₛ = ½s² [({})²] (log scale)", ch.s_unit), bands, {{"v_" + x, kLine, "Vₛ"}}));
+    figures.push_back(time_figure(plan, "lyapunov",
+                                  "Vₛ = ½s², the measurable part of the Lyapunov function Eq. (57)",
+                                  heading_text(o, "Lyapunov Vₛ = ½s²" + band_text),
+                                  fmt::format("Vₛ = ½s² [({})²] (log scale)", ch.s_unit), bands,
+                                  {{ch.law.lyapunov, kLine, "Vₛ"}}));
     const std::string u_unit = c < fins.size() ? fins[c].unit : "";
     figures.push_back(time_figure(plan, "adaptive_gains", "the adapted switching gain κ̂, Eq. (56)",
                                   heading_text(o, "adapted switching gain κ̂"),
                                   fmt::format("switching gain κ̂ [{}]", u_unit), "",
-                                  {{"kappa_" + x, kLine, "κ̂"}}));
+                                  {{ch.law.switching_gain, kLine, "κ̂"}}));
     std::vector<TimeCurve> curves;
-    for (const auto& [k, name] : singleton_columns(columns, x))
-      curves.push_back({name, kLine, fmt::format("b̂_{{{}}}", k + 1)});
+    for (std::size_t k = 0; k < ch.law.singletons.size(); ++k)
+      curves.push_back({ch.law.singletons[k], kLine, fmt::format("b̂_{{{}}}", k + 1)});
     figures.push_back(time_figure(plan, "singletons", "the adapted fuzzy singletons B̂, Eq. (54)",
                                   heading_text(o, "fuzzy singletons B̂"),
                                   fmt::format("singletons b̂_k [{}]", u_unit),
@@ -252,14 +251,11 @@ FigureOptions figure_options(const Scenario& scenario) {
 FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
   FigureOptions o = figure_options(scenario);
   o.columns.assign(run.column_info().begin(), run.column_info().end());
-  std::vector<std::string> suffixes;  // of the law columns s_SUFFIX, one per channel in order
-  for (const std::string& name : run.columns())
-    if (name.starts_with("s_")) suffixes.push_back(name.substr(2));
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
     FigureOptions::Channel ch;
     ch.spec = run.channel(c);
     if (c < o.references.size()) ch.reference = o.references[c];
-    if (c < suffixes.size()) ch.suffix = suffixes[c];
+    ch.law = run.law(c);
     if (run.sliding(c)) {
       ch.band = run.sliding_spec(c).band;
       ch.s_unit = run.sliding_spec(c).unit;
@@ -293,7 +289,7 @@ std::vector<FigureScript> figure_scripts(const std::vector<std::string>& columns
       scripts.push_back({"common",
                          common_script(plan, options, fins_of(options), channel_limits(options)),
                          false});
-      for (auto& f : channel_figures(plan, columns, options))
+      for (auto& f : channel_figures(plan, options))
         if (f) scripts.push_back(std::move(*f));
       if (scripts.size() == 1) scripts.clear();
       return scripts;

@@ -137,11 +137,18 @@ FigureOptions options(std::string title = "unit test", double limit = kLimit) {
   o.title = std::move(title);
   o.plant = afsmc::plant_id<afsmc::plants::remus100::Remus100Plant>;
   o.references = {"10 m", "190°"};
-  for (const char* actuator : {"delta_s", "delta_r"}) {
+  for (const auto& [actuator, surface] : {std::pair{"delta_s", "pitch"}, {"delta_r", "yaw"}}) {
     FigureOptions::Channel c;
     c.spec.actuator = actuator;
     c.spec.actuator_unit = "rad";
     c.spec.actuator_limit = limit;
+    // The AFSMC's columns by role (sim::Run::law), as the REMUS's autopilot names them.
+    c.law.controller = "afsmc";
+    c.law.sliding = fmt::format("s_{}", surface);
+    c.law.lyapunov = fmt::format("v_{}", surface);
+    c.law.switching_gain = fmt::format("kappa_{}", surface);
+    for (int k = 0; k < kRules; ++k)
+      c.law.singletons.push_back(fmt::format("b_{}_{}", surface, k));
     o.channels.push_back(c);
   }
   return o;
@@ -395,10 +402,14 @@ TEST(FigureScripts, MissingColumnsDropTheirCurvesAndEmptyFigures) {
   EXPECT_TRUE(figure_scripts({"t", "u", "v"}, options()).empty());
 }
 
-TEST(FigureScripts, SingletonsAreOrderedByIndexAndOddNamesIgnored) {
+// The figures take a law's columns by their role (sim::Run::law), not by their names: the
+// singletons in the law's order, those the trajectory lacks left out, a look-alike ignored.
+TEST(FigureScripts, TheLawsColumnsAreTakenByRoleInTheLawsOrder) {
+  FigureOptions o = options();
+  o.channels[0].law.singletons = {"b_pitch_0", "b_pitch_2", "b_pitch_10", "b_pitch_missing"};
   const std::vector<std::string> columns{"t",        "b_pitch_10", "b_pitch_2",
                                          "b_pitch_", "b_pitch_x1", "b_pitch_0"};
-  const auto scripts = figure_scripts(columns, options());
+  const auto scripts = figure_scripts(columns, o);
   ASSERT_EQ(figure_names(scripts), std::vector<std::string>{"singletons_pitch"});
   const std::string& s = text_of(scripts, "common");
   const auto at = [&](const char* c) { return s.find(fmt::format("(column(\"{}\"))", c)); };
@@ -407,7 +418,19 @@ TEST(FigureScripts, SingletonsAreOrderedByIndexAndOddNamesIgnored) {
   EXPECT_NE(at("b_pitch_10"), std::string::npos);
   EXPECT_FALSE(contains(s, "b_pitch_x1"));
   EXPECT_FALSE(contains(s, "\"b_pitch_\""));
-  EXPECT_TRUE(contains(text_of(scripts, "singletons_pitch"), "b̂_{11}"));  // rule index k + 1
+  EXPECT_FALSE(contains(s, "b_pitch_missing"));
+  const std::string& f = text_of(scripts, "singletons_pitch");
+  EXPECT_TRUE(contains(f, "b̂_{3}")) << "the law's third singleton";
+  EXPECT_FALSE(contains(f, "b̂_{4}")) << "the one the trajectory lacks";
+  // A law that adapts no gain has no κ̂ column: no κ̂ figure, whatever the columns.
+  FigureOptions smc = options();
+  for (auto& c : smc.channels) {
+    c.law.switching_gain.clear();
+    c.law.singletons.clear();
+  }
+  const auto plain = figure_names(figure_scripts(all_columns(), smc));
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), "adaptive_gains"), 0);
+  EXPECT_EQ(std::count(plain.begin(), plain.end(), "singletons_pitch"), 0);
 }
 
 TEST(FigureScripts, TitleQuotesAndLineBreaksAreMadeHarmless) {

@@ -61,6 +61,8 @@ class ChainAutopilot {
   [[nodiscard]] sim::SlidingSpec sliding_spec(std::size_t /*c*/) const {
     return law_.sliding_spec(s_unit_);
   }
+  //! Its law and its columns by role (sim::Run::law).
+  [[nodiscard]] sim::LawSummary law_summary(std::size_t /*c*/) const { return law_.summary(); }
 
   [[nodiscard]] const ChainSurface<C>& surface() const noexcept { return surface_; }
   [[nodiscard]] const LoggedLaw& law() const noexcept { return law_; }

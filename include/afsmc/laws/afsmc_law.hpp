@@ -6,6 +6,7 @@
 
 #include "afsmc/control/afsmc_channel.hpp"
 #include "afsmc/laws/law.hpp"
+#include "afsmc/sim/law_summary.hpp"
 
 namespace afsmc {
 
@@ -146,9 +147,16 @@ class AfsmcLaw {
   }
 
   void columns(std::vector<std::string>& names, std::string_view suffix) const {
-    names.push_back("kappa_" + std::string(suffix));
+    names.push_back(kappa_column(suffix));
     for (int i = 0; i < params_.rules(); ++i)
-      names.push_back("b_" + std::string(suffix) + "_" + std::to_string(i));
+      names.push_back(singleton_column(suffix, i));
+  }
+  //! Its columns by role (κ̂, the singletons) and κ̂ at the end.
+  void summary(sim::LawSummary& s, std::string_view suffix) const {
+    s.switching_gain = kappa_column(suffix);
+    for (int i = 0; i < params_.rules(); ++i)
+      s.singletons.push_back(singleton_column(suffix, i));
+    s.final_switching_gain = state_.kappa_hat;
   }
   void log(double*& row) const noexcept {
     *row++ = kappa_used_;
@@ -182,6 +190,12 @@ class AfsmcLaw {
   [[nodiscard]] const AfsmcState& state() const noexcept { return state_; }
 
  private:
+  static std::string kappa_column(std::string_view suffix) {
+    return "kappa_" + std::string(suffix);
+  }
+  static std::string singleton_column(std::string_view suffix, int i) {
+    return "b_" + std::string(suffix) + "_" + std::to_string(i);
+  }
   static RuleVector rules(const std::vector<double>& v, const char* name) {
     require(v.size() <= static_cast<std::size_t>(kMaxRules), name,
             "at most " + std::to_string(kMaxRules) + " rules");

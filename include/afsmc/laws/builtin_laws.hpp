@@ -14,6 +14,7 @@
 #include "afsmc/laws/law_registry.hpp"
 #include "afsmc/laws/pid_law.hpp"
 #include "afsmc/laws/smc_law.hpp"
+#include "afsmc/sim/law_summary.hpp"
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc/visit.hpp"
 
@@ -184,6 +185,16 @@ inline void log(const ChannelLaw& law, double*& row) noexcept {
 }
 inline void report(const ChannelLaw& law, ReportSink& sink) {
   std::visit([&](const auto& l) { l.report(sink); }, law);
+}
+
+//! The law's columns by role and its final state (a law with `summary(LawSummary&, suffix)`; the
+//! others add nothing).
+inline void summary(const ChannelLaw& law, sim::LawSummary& s, std::string_view suffix) {
+  std::visit(
+      [&](const auto& l) {
+        if constexpr (requires { l.summary(s, suffix); }) l.summary(s, suffix);
+      },
+      law);
 }
 
 //! κ̂ as used at the last sample by an adaptive law (one with `kappa_used()`); NaN otherwise.

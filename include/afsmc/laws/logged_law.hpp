@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "afsmc/laws/builtin_laws.hpp"
+#include "afsmc/sim/law_summary.hpp"
 #include "afsmc/sim/sliding_diagnostics.hpp"
 
 namespace afsmc {
@@ -42,9 +43,18 @@ class LoggedLaw {
   }
 
   void columns(std::vector<std::string>& names) const {
-    names.push_back("s_" + suffix_);
-    names.push_back("v_" + suffix_);
+    names.push_back(sliding_column());
+    names.push_back(lyapunov_column());
     afsmc::columns(law_, names, suffix_);
+  }
+  //! What it is and logs, by role (sim::Run::law).
+  [[nodiscard]] sim::LawSummary summary() const {
+    sim::LawSummary s;
+    s.controller = info(law_).name;
+    s.sliding = sliding_column();
+    s.lyapunov = lyapunov_column();
+    afsmc::summary(law_, s, suffix_);
+    return s;
   }
   void log(double*& row) const noexcept {
     *row++ = s_;
@@ -61,6 +71,9 @@ class LoggedLaw {
   [[nodiscard]] LawKind kind() const noexcept { return info(law_).kind; }
 
  private:
+  [[nodiscard]] std::string sliding_column() const { return "s_" + suffix_; }
+  [[nodiscard]] std::string lyapunov_column() const { return "v_" + suffix_; }
+
   ChannelLaw law_;
   std::string suffix_;
   double s_ = std::numeric_limits<double>::quiet_NaN();

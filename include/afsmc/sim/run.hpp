@@ -15,6 +15,7 @@
 #include "afsmc/report_sink.hpp"
 #include "afsmc/sim/acceptance_monitor.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
+#include "afsmc/sim/law_summary.hpp"
 #include "afsmc/sim/row_sink.hpp"
 #include "afsmc/sim/run_status.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
@@ -74,6 +75,8 @@ class Run {
   [[nodiscard]] virtual std::vector<TimeInterval> transitions(std::size_t c) const = 0;
   //! Channel c's law, its parameters and final state (metrics.json).
   virtual void report(std::size_t c, ReportSink& sink) const = 0;
+  //! Channel c's law and its columns by role (empty when its autopilot logs no law).
+  [[nodiscard]] virtual LawSummary law(std::size_t c) const = 0;
   //! The trajectory columns of the plant (its true state, actuators, disturbances).
   [[nodiscard]] virtual std::span<const std::string> plant_columns() const noexcept = 0;
   //! Those of them no controller can change (disturbances).
@@ -141,6 +144,12 @@ class LoopRun final : public Run {
     return afsmc::transitions(loop_.references()[c]);
   }
   void report(std::size_t c, ReportSink& sink) const override { loop_.autopilot().report(c, sink); }
+  [[nodiscard]] LawSummary law(std::size_t c) const override {
+    if constexpr (requires { loop_.autopilot().law_summary(c); })
+      return loop_.autopilot().law_summary(c);
+    else
+      return {};
+  }
 
   [[nodiscard]] std::span<const std::string> plant_columns() const noexcept override {
     return plant_columns_;

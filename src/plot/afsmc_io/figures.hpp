@@ -53,7 +53,7 @@ struct FigureOptions {
   struct Channel {
     sim::ChannelSpec spec;
     std::string reference;  //!< in words, e.g. "0.3 m"
-    std::string suffix;     //!< of the law's columns s_SUFFIX, kappa_SUFFIX, b_SUFFIX_k
+    sim::LawSummary law;    //!< its law and the law's columns by role (sim::Run::law)
     double band = std::numeric_limits<double>::quiet_NaN();  //!< Φ of its sliding diagnostics
     std::string s_unit;                                      //!< unit of s, e.g. "rad/s"
   };
