@@ -193,25 +193,67 @@ std::string fmt_or_dash(double v, const char* spec) {
   return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string("—");
 }
 
+// What moves a run's channels, in words: "fin" when every actuator is an angle.
+std::string actuator_word(const std::vector<sim::ChannelSpec>& channels) {
+  const bool fins =
+      !channels.empty() && std::all_of(channels.begin(), channels.end(),
+                                       [](const auto& c) { return c.actuator_unit == "rad"; });
+  return fins ? "fin" : "actuator";
+}
+
+// A value of channel `c` as printed: degrees for an angle.
+double shown(const sim::ChannelSpec& c, double v, bool actuator) {
+  return (actuator ? c.actuator_unit == "rad" : c.angle) ? rad2deg(v) : v;
+}
+std::string shown_unit(const sim::ChannelSpec& c, bool actuator) {
+  if (actuator ? c.actuator_unit == "rad" : c.angle) return "°";
+  return actuator ? c.actuator_unit : c.unit;
+}
+
+// summary.md of `afsmc paper`: per case its status, per channel when it was held and its final
+// error, the largest actuator, each actuator's variation, each channel's final κ̂, the verdict.
 std::string summary_markdown(const std::vector<RunSummary>& runs) {
-  std::string md =
-      "# afsmc paper: Section 5 of the paper, reproduced\n\n"
-      "Acceptance: depth within ±0.5 m of z_d and heading within ±1° of ψ_d, held to the end of "
-      "the run; no NaN; fins within their limit.\n\n"
-      "| case | status | depth held from [s] | final depth error [m] | heading held from [s] | "
-      "final heading error [°] | max \\|fin\\| [°] | stern-plane variation [°/s] | rudder "
-      "variation [°/s] | final κ̂ pitch / yaw | passed |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string md = "# afsmc paper: Section 5 of the paper, reproduced\n\n";
+  if (runs.empty()) return md;
+  const std::vector<sim::ChannelSpec>& channels = runs.front().channels;
+  const std::string fin = actuator_word(channels);
+  std::vector<std::string> within;
+  for (const io::ChannelAcceptance& a : runs.front().acceptance.channels)
+    within.push_back(fmt::format("{} within ±{:g}{} of its reference", a.name, a.tolerance,
+                                 a.unit == "deg" ? "°" : " " + a.unit));
+  md +=
+      fmt::format("Acceptance: {}, held to the end of the run; no NaN; {}s within their limit.\n\n",
+                  fmt::join(within, " and "), fin);
+  md += "| case | status |";
+  for (const auto& c : channels)
+    md += fmt::format(" {0} held from [s] | final {0} error [{1}] |", c.name, shown_unit(c, false));
+  md += fmt::format(" max \\|{}\\| [{}] |", fin,
+                    channels.empty() ? "" : shown_unit(channels[0], true));
+  for (const auto& c : channels)
+    md += fmt::format(" {} {} variation [{}/s] |", c.name, fin, shown_unit(c, true));
+  std::vector<std::string_view> names;
+  for (const auto& c : channels)
+    names.push_back(c.name);
+  md += fmt::format(" final κ̂ {} | passed |\n|---|---|", fmt::join(names, " / "));
+  for (std::size_t k = 0; k < 3 * channels.size() + 3; ++k)
+    md += "---|";
+  md += "\n";
   for (const auto& r : runs) {
-    const auto& depth = r.acceptance.channel("depth");
-    const auto& heading = r.acceptance.channel("heading");
+    md += fmt::format("| {} | {} |", r.name, sim::to_string(r.status.code));
+    double max_actuator = 0;
+    for (std::size_t c = 0; c < r.channels.size(); ++c) {
+      const io::ChannelAcceptance& a = r.acceptance.channels[c];
+      md += fmt::format(" {} | {:+.3f} |", fmt_or_dash(a.held_from_s, "{:.1f}"), a.final_error);
+      max_actuator = std::max(max_actuator, shown(r.channels[c], a.max_abs_actuator, true));
+    }
+    md += fmt::format(" {:.2f} |", max_actuator);
+    for (std::size_t c = 0; c < r.channels.size(); ++c)
+      md += fmt::format(" {:.3f} |", shown(r.channels[c], r.metrics[c].total_variation_rate, true));
+    std::vector<std::string> kappa;
+    for (const double k : r.final_kappa)
+      kappa.push_back(fmt_or_dash(k, "{:.3f}"));
     md += fmt::format(
-        "| {} | {} | {} | {:+.3f} | {} | {:+.3f} | {:.2f} | {:.3f} | {:.3f} | {} / {} | {} |\n",
-        r.name, sim::to_string(r.status.code), fmt_or_dash(depth.held_from_s, "{:.1f}"),
-        depth.final_error, fmt_or_dash(heading.held_from_s, "{:.1f}"), heading.final_error,
-        rad2deg(std::max(depth.max_abs_actuator, heading.max_abs_actuator)),
-        rad2deg(r.metrics[0].total_variation_rate), rad2deg(r.metrics[1].total_variation_rate),
-        fmt_or_dash(r.final_kappa[0], "{:.3f}"), fmt_or_dash(r.final_kappa[1], "{:.3f}"),
+        " {} | {} |\n", fmt::join(kappa, " / "),
         r.acceptance.passed() && r.status.code == RunStatus::Code::finished ? "yes" : "**no**");
   }
   md +=
@@ -281,6 +323,17 @@ std::pair<std::vector<RunSummary>, std::string> compare(io::Comparison c, const 
         {dir, io::overlay_scripts(dir, c.scenario_name, entries, overlay), shown / "figures"});
   }
   return {std::move(runs), std::move(md)};
+}
+
+// The cases of `afsmc paper`: those of the registry's plant with a paper hook (paper_cases).
+std::span<const std::string_view> paper_cases() {
+  std::span<const std::string_view> cases;
+  for (const PlantId id : kPlantIds)
+    Plants::visit(static_cast<std::size_t>(id), [&](auto plant) {
+      if constexpr (requires { decltype(plant)::paper_cases; })
+        if (cases.empty()) cases = decltype(plant)::paper_cases;
+    });
+  return cases;
 }
 
 // Under mpirun with several ranks, a command that does not split its work would run it once per
@@ -582,8 +635,7 @@ int run_command_line(int argc, char** argv) {
       if (const int refused = refuse_under_launcher("paper")) return refused;
       std::vector<std::pair<fs::path, io::ReadScenario>> cases;
       std::vector<std::unique_ptr<sim::Run>> assembled;
-      for (const char* name :
-           {"paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"}) {
+      for (const std::string_view name : paper_cases()) {
         const fs::path file = scenario_dir / (std::string(name) + ".toml");
         cases.emplace_back(file, io::read_scenario_file(file));
         assembled.push_back(io::assemble(cases.back().second));

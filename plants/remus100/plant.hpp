@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -26,6 +27,10 @@ struct Remus100Plant {
   [[nodiscard]] static ChannelReferences references(const Config& c) {
     return {{c.depth.reference, kDepthUnits}, {c.heading.reference, kHeadingUnits}};
   }
+  //! The paper's Section 5 (`afsmc paper`, a hook of the paper's plant): the shipped scenarios
+  //! it flies, in order (scenarios/NAME.toml).
+  static constexpr std::array<std::string_view, 4> paper_cases{
+      "paper-nominal", "paper-disturbed", "robust-nominal", "robust-disturbed"};
   //! Its straight-and-level trim in words (`afsmc trim`: trim_report.hpp; defined in run.cpp).
   //! An optional hook of a plant: `afsmc trim` on a plant without one says so.
   [[nodiscard]] static std::string trim(const Config& c);
