@@ -25,16 +25,16 @@ enum class SDeltaAdaptation {
 //! which make V = ½s² + |β|/(2α1)·b̃ᵀb̃ + |β|/(2α2)·κ̃² (Eq. (57), β = ∂ṡ/∂u) non-increasing.
 //! The robust modifications of docs/design.md §3.3 are all off by default (the pure law as
 //! printed).
-struct AfsmcParameters {
+//! The rates, initial gain, control direction and robust modifications of the AFSMC law: what a
+//! scenario states of it as it is (laws/afsmc_law.hpp's AfsmcConfig is one, with its fuzzy sets
+//! in words), declared once.
+struct AfsmcGains {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
-  GaussianPartition partition;  //!< the fuzzy sets A^r on s, Eq. (40)
-  RuleVector b0;                //!< B̂(0): initial singletons [unit of u]
-  double alpha1 = 10.0;         //!< α1 > 0: singleton adaptation rate, Eq. (54)
-  double alpha2 = 8.0;          //!< α2 > 0: switching-gain adaptation rate, Eq. (56)
-  double kappa0 = 0.0;          //!< κ̂(0) ≥ 0 [unit of u]
+  double alpha1 = 10.0;    //!< α1 > 0: singleton adaptation rate, Eq. (54)
+  double alpha2 = 8.0;     //!< α2 > 0: switching-gain adaptation rate, Eq. (56)
+  double kappa0 = 0.0;     //!< κ̂(0) ≥ 0 [unit of u]
   double direction = 1.0;  //!< d = sgn(∂ṡ/∂u), +1 or −1 (from the nominal model's sign)
-  double u_max = kInf;     //!< output saturation |u| ≤ u_max > 0 [unit of u]
 
   // Robust modifications, docs/design.md §3.3 (each off at its default).
   double boundary_layer = 0.0;  //!< Φ ≥ 0: sat(s/Φ) replaces sgn(s) in Eq. (55); 0 = sgn
@@ -54,6 +54,15 @@ struct AfsmcParameters {
   //! The dead zone ε continuous: adapt on s − ε·sat(s/ε) (zero inside, no jump at its edge)
   //! instead of the hard cut-off "no adaptation while |s| < ε"
   bool continuous_dead_zone = false;
+
+  bool operator==(const AfsmcGains&) const = default;
+};
+
+//! The AFSMC law's parameters: its gains, the fuzzy sets on s and B̂(0), the output limit.
+struct AfsmcParameters : AfsmcGains {
+  GaussianPartition partition;  //!< the fuzzy sets A^r on s, Eq. (40)
+  RuleVector b0;                //!< B̂(0): initial singletons [unit of u]
+  double u_max = kInf;          //!< output saturation |u| ≤ u_max > 0 [unit of u]
 
   [[nodiscard]] int rules() const noexcept { return partition.size(); }
 

@@ -22,23 +22,11 @@ inline constexpr schema::Choices<SDeltaAdaptation> kSDeltaAdaptations{kSDeltaAda
 
 //! [CHANNEL.afsmc]: the adaptive fuzzy sliding mode law of Eqs. (40)–(56) as a scenario states
 //! it. Defaults: the paper's Section 5.1 (depth: α1 = 10, α2 = 8; a channel may change them).
-struct AfsmcConfig {
+struct AfsmcConfig : AfsmcGains {
   int rules = 6;
   double s_max = 1.0;
   std::vector<double> centres, widths;
   std::vector<double> b0 = {-0.5, -0.25, -0.05, 0.05, 0.25, 0.5};
-  double alpha1 = 10.0;
-  double alpha2 = 8.0;
-  double kappa0 = 0.0;
-  double direction = 1.0;
-  double boundary_layer = 0.0;
-  double dead_zone = 0.0;
-  double b_min = -schema::kInf, b_max = schema::kInf, kappa_max = schema::kInf;
-  double leakage = 0.0;
-  double leakage_bound = 0.0;
-  bool freeze_on_saturation = false;
-  SDeltaAdaptation adapt_on_s_delta = SDeltaAdaptation::none;
-  bool continuous_dead_zone = false;
 
   bool operator==(const AfsmcConfig&) const = default;
 };
@@ -116,22 +104,9 @@ class AfsmcLaw {
     params_.partition = c.centres.empty() ? GaussianPartition::evenly_spaced(c.rules, c.s_max)
                                           : GaussianPartition{rules(c.centres, "centres"),
                                                               rules(c.widths, "widths")};
+    static_cast<AfsmcGains&>(params_) = c;  // the gains as stated, declared once (AfsmcGains)
     params_.b0 = rules(c.b0, "b0");
-    params_.alpha1 = c.alpha1;
-    params_.alpha2 = c.alpha2;
-    params_.kappa0 = c.kappa0;
-    params_.direction = c.direction;
     params_.u_max = context.u_max;
-    params_.boundary_layer = c.boundary_layer;
-    params_.dead_zone = c.dead_zone;
-    params_.b_min = c.b_min;
-    params_.b_max = c.b_max;
-    params_.kappa_max = c.kappa_max;
-    params_.leakage = c.leakage;
-    params_.leakage_bound = c.leakage_bound;
-    params_.freeze_on_saturation = c.freeze_on_saturation;
-    params_.adapt_on_s_delta = c.adapt_on_s_delta;
-    params_.continuous_dead_zone = c.continuous_dead_zone;
     renamed("", {{"partition.centres", "centres"}, {"partition.widths", "widths"}},
             [&] { params_.validate(); });
     state_ = initial_state(params_);
