@@ -11,6 +11,7 @@
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
 #include "afsmc/schema/schema.hpp"
+#include "plants/remus100/fin_actuator.hpp"
 #include "plants/remus100/remus100_coefficients.hpp"
 
 //! The REMUS 100 application as a scenario states it: the vehicle, the current, the sensors, the
@@ -27,9 +28,10 @@ struct VehicleConfig {
   double p0_deg_s = 0.0, q0_deg_s = 0.0, r0_deg_s = 0.0;
   double x0_m = 0.0, y0_m = 0.0, z0_m = 0.0;
   double phi0_deg = 0.0, theta0_deg = 0.0, psi0_deg = 0.0;
-  double fin_limit_deg = 13.6;
-  double fin_rate_limit_deg_s = 0.0;
-  double fin_time_constant_s = 0.0;
+  // The fin servo's keys in degrees: FinActuatorParameters' defaults, converted (declared there).
+  double fin_limit_deg = rad2deg(FinActuatorParameters{}.amplitude_limit);
+  double fin_rate_limit_deg_s = rad2deg(FinActuatorParameters{}.rate_limit);
+  double fin_time_constant_s = FinActuatorParameters{}.time_constant;
   double fin_coefficient_factor = 1.0;
   std::vector<std::pair<std::string, double>> coefficients;  //!< [vehicle.coefficients]
 
