@@ -232,6 +232,7 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
   for (const auto& c : channels)
     md += fmt::format(" {} {} variation [{}/s] |", c.name, fin, shown_unit(c, true));
   std::vector<std::string_view> names;
+  names.reserve(channels.size());
   for (const auto& c : channels)
     names.push_back(c.name);
   md += fmt::format(" final κ̂ {} | passed |\n|---|---|", fmt::join(names, " / "));
@@ -250,6 +251,7 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
     for (std::size_t c = 0; c < r.channels.size(); ++c)
       md += fmt::format(" {:.3f} |", shown(r.channels[c], r.metrics[c].total_variation_rate, true));
     std::vector<std::string> kappa;
+    kappa.reserve(r.final_kappa.size());
     for (const double k : r.final_kappa)
       kappa.push_back(fmt_or_dash(k, "{:.3f}"));
     md += fmt::format(

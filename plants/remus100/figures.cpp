@@ -384,11 +384,11 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
     const std::vector<std::string>& singletons = law_of(o, c).singletons;
     for (std::size_t k = 0; k < singletons.size(); ++k)
       curves.push_back({singletons[k], kLine, fmt::format("b̂_{{{}}}", k + 1)});
-    const std::string name = fmt::format("singletons_{}", channel);
+    const std::string figure = fmt::format("singletons_{}", channel);
     const std::string which =
         std::string_view(channel) == "pitch" ? "pitch (depth)" : "yaw (heading)";
     figures.push_back(time_figure(
-        plan, name, fmt::format("adapted fuzzy singletons B̂ of the {} channel, Eq. (54)", which),
+        plan, figure, fmt::format("adapted fuzzy singletons B̂ of the {} channel, Eq. (54)", which),
         heading_text(o, fmt::format("fuzzy singletons B̂, {} channel", which)),
         fmt::format("singletons b̂_k, {} [rad]", channel), "set xzeroaxis lt -1 lw 0.5\n", curves));
   }
