@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/math/dual.hpp"
@@ -81,9 +83,12 @@ class BallBeam {
     return dq;
   }
 
+  //! Its channel's name, which is its scenario table ([position]).
+  static constexpr std::string_view channel_name = "position";
+
   //! The channel the loop measures: the ball's position by the beam's torque.
   [[nodiscard]] sim::ChannelSpec channel() const {
-    return {"position", "r", "r_ref", "tau", "m", false, p_.torque_limit, "N·m"};
+    return {std::string(channel_name), "r", "r_ref", "tau", "m", false, p_.torque_limit, "N·m"};
   }
 
   //! The ball off the beam, or the beam beyond ±80°.

@@ -73,10 +73,11 @@ inline constexpr ReferenceUnits kBallPositionUnits{"m", "m_s", "m_s2", 1.0};
 inline void describe(schema::Visitor& v, BallBeamConfig& c) {
   v.table("ball_beam", "the ball and beam: parameters, initial state, model errors",
           [&](schema::Visitor& t) { describe(t, c.plant); });
-  v.table(
-      "position", "the ball's position r, reached through the beam angle", [&](schema::Visitor& t) {
-        chain::describe(t, c.position, kBallPositionUnits, "position", BallBeam::rz, BallBeam::rx);
-      });
+  v.table(BallBeam::channel_name, "the ball's position r, reached through the beam angle",
+          [&](schema::Visitor& t) {
+            chain::describe(t, c.position, kBallPositionUnits, BallBeam::channel_name, BallBeam::rz,
+                            BallBeam::rx);
+          });
   v.table("acceptance", "what a run must do to pass",
           [&](schema::Visitor& t) { chain::describe(t, c.acceptance, "m", "r"); });
 }

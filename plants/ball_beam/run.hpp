@@ -36,7 +36,7 @@ namespace afsmc::plants::ball_beam {
   BallBeam::State q0;
   q0 << p.r0_m, p.r_dot0_mps, deg2rad(p.alpha0_deg), deg2rad(p.alpha_dot0_deg_s);
   return chain::make_chain_run(physics, nominal, q0, c.position, c.acceptance, s,
-                               {"position", "ball", "alpha", "rad/s", kBallPositionUnits, {}});
+                               {"ball", "alpha", "rad/s", kBallPositionUnits, {}});
 }
 
 }  // namespace afsmc::plants::ball_beam

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/math/dual.hpp"
@@ -71,8 +73,11 @@ class CartPole {
     return dq;
   }
 
+  //! Its channel's name, which is its scenario table ([cart]).
+  static constexpr std::string_view channel_name = "cart";
+
   [[nodiscard]] sim::ChannelSpec channel() const {
-    return {"cart", "x", "x_ref", "force", "m", false, p_.force_limit, "N"};
+    return {std::string(channel_name), "x", "x_ref", "force", "m", false, p_.force_limit, "N"};
   }
 
   //! The cart off the track, or the pole fallen beyond ±90°.

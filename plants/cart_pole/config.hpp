@@ -94,9 +94,11 @@ inline constexpr ReferenceUnits kCartPositionUnits{"m", "m_s", "m_s2", 1.0};
 inline void describe(schema::Visitor& v, CartPoleConfig& c) {
   v.table("cart_pole", "the cart-pole: parameters, initial state, model errors",
           [&](schema::Visitor& t) { describe(t, c.plant); });
-  v.table("cart", "the cart's position x, reached through the pole angle", [&](schema::Visitor& t) {
-    chain::describe(t, c.cart, kCartPositionUnits, "cart", CartPole::rz, CartPole::rx);
-  });
+  v.table(CartPole::channel_name, "the cart's position x, reached through the pole angle",
+          [&](schema::Visitor& t) {
+            chain::describe(t, c.cart, kCartPositionUnits, CartPole::channel_name, CartPole::rz,
+                            CartPole::rx);
+          });
   v.table("acceptance", "what a run must do to pass",
           [&](schema::Visitor& t) { describe(t, c.acceptance); });
 }

@@ -42,7 +42,6 @@ namespace afsmc::plants::cart_pole {
   q0 << p.x0_m, p.x_dot0_mps, deg2rad(p.theta0_deg), deg2rad(p.theta_dot0_deg_s);
   return chain::make_chain_run(physics, nominal, q0, c.cart, c.acceptance.cart, s,
                                {"cart",
-                                "cart",
                                 "theta",
                                 "rad/s",
                                 kCartPositionUnits,

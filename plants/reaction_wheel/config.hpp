@@ -92,11 +92,11 @@ inline constexpr ReferenceUnits kWheelSpeedUnits{"rad_s", "rad_s2", "rad_s3", 1.
 inline void describe(schema::Visitor& v, ReactionWheelConfig& c) {
   v.table("reaction_wheel", "the reaction wheel pendulum: parameters, initial state, model errors",
           [&](schema::Visitor& t) { describe(t, c.plant); });
-  v.table("wheel",
+  v.table(ReactionWheel::channel_name,
           "the wheel's speed omega (the pendulum's momentum), reached through the pendulum angle",
           [&](schema::Visitor& t) {
-            chain::describe(t, c.wheel, kWheelSpeedUnits, "wheel", ReactionWheel::rz,
-                            ReactionWheel::rx);
+            chain::describe(t, c.wheel, kWheelSpeedUnits, ReactionWheel::channel_name,
+                            ReactionWheel::rz, ReactionWheel::rx);
           });
   v.table("acceptance", "what a run must do to pass",
           [&](schema::Visitor& t) { describe(t, c.acceptance); });

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/math/dual.hpp"
@@ -83,8 +85,12 @@ class ReactionWheel {
     return dq;
   }
 
+  //! Its channel's name, which is its scenario table ([wheel]).
+  static constexpr std::string_view channel_name = "wheel";
+
   [[nodiscard]] sim::ChannelSpec channel() const {
-    return {"wheel", "omega", "omega_ref", "torque", "rad/s", false, p_.torque_limit, "N·m"};
+    return {std::string(channel_name), "omega", "omega_ref", "torque", "rad/s", false,
+            p_.torque_limit,           "N·m"};
   }
 
   //! The pendulum has fallen past horizontal.

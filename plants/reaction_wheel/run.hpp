@@ -43,7 +43,6 @@ namespace afsmc::plants::reaction_wheel {
   q0 << deg2rad(p.theta0_deg), deg2rad(p.theta_dot0_deg_s), p.omega0_rad_s;
   return chain::make_chain_run(physics, nominal, q0, c.wheel, c.acceptance.wheel, s,
                                {"wheel",
-                                "wheel",
                                 "theta",
                                 "rad/s",
                                 kWheelSpeedUnits,

@@ -136,7 +136,7 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
   // A law's actuator limit is the fin limit; the nominal models' u0 is the surface's.
   const std::initializer_list<std::pair<std::string_view, std::string_view>> depth_keys{
       {"u0", "surface_u0_mps"}, {"mass matrix", "=vehicle.coefficients"}};
-  DepthChannel depth = renamed("depth", depth_keys, [&] {
+  DepthChannel depth = renamed(kChannelNames[kDepthChannel], depth_keys, [&] {
     try {
       return DepthChannel(c.depth, nominal, limit);
     } catch (const ParameterError& e) {
@@ -146,7 +146,7 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
     }
   });
   HeadingChannel heading =
-      renamed("heading",
+      renamed(kChannelNames[kHeadingChannel],
               {{"u0", "=depth.surface_u0_mps"},
                {"mass matrix", "=vehicle.coefficients"},
                {"nomoto", "=vehicle.coefficients"}},

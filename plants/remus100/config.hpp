@@ -11,7 +11,8 @@
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
 #include "afsmc/schema/schema.hpp"
-#include "plants/remus100/fin_actuator.hpp"
+#include "plants/remus100/channel_names.hpp"
+#include "plants/remus100/fin_servo_parameters.hpp"
 #include "plants/remus100/remus100_coefficients.hpp"
 
 //! The REMUS 100 application as a scenario states it: the vehicle, the current, the sensors, the
@@ -241,7 +242,7 @@ inline constexpr ReferenceUnits kDepthUnits{"m", "m_s", "m_s2", 1.0};
 inline constexpr ReferenceUnits kHeadingUnits{"deg", "deg_s", "deg_s2", 0.017453292519943295};
 
 inline void describe(schema::Visitor& v, DepthConfig& d) {
-  describe_reference(v, d.reference, kDepthUnits, "depth");
+  describe_reference(v, d.reference, kDepthUnits, kChannelNames[kDepthChannel]);
   v.number("k1", d.k1, {"1/m·rad", schema::kPositive, "backstepping gain k1 of Eq. (80)"});
   v.number("k2", d.k2, {"1/s", schema::kPositive, "backstepping gain k2 of Eq. (80)"});
   v.number(
@@ -276,7 +277,7 @@ struct HeadingConfig {
 };
 
 inline void describe(schema::Visitor& v, HeadingConfig& h) {
-  describe_reference(v, h.reference, kHeadingUnits, "heading");
+  describe_reference(v, h.reference, kHeadingUnits, kChannelNames[kHeadingChannel]);
   v.number("lambda", h.lambda, {"1/s", schema::kPositive, "lambda of Eq. (86)"});
   describe_laws(v, h.laws, "the heading channel's law", [](const LawInfo&, schema::Visitor&) {});
 }
@@ -320,9 +321,9 @@ inline void describe(schema::Visitor& v, RemusConfig& c) {
           [&](schema::Visitor& t) { describe(t, c.current); });
   v.table("sensors", "measurement noise of the autopilots' inputs",
           [&](schema::Visitor& t) { describe(t, c.sensors); });
-  v.table("depth", "the depth channel: reference, surface Eq. (80), law",
+  v.table(kChannelNames[kDepthChannel], "the depth channel: reference, surface Eq. (80), law",
           [&](schema::Visitor& t) { describe(t, c.depth); });
-  v.table("heading", "the heading channel: reference, surface Eq. (86), law",
+  v.table(kChannelNames[kHeadingChannel], "the heading channel: reference, surface Eq. (86), law",
           [&](schema::Visitor& t) { describe(t, c.heading); });
   // Across tables: a fixed command within the fins' limit (checked whether it flies or not).
   for (const auto& [key, laws] : {std::pair{"depth.fixed.deflection_deg", &c.depth.laws},

@@ -5,30 +5,10 @@
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/parameter_error.hpp"
+#include "plants/remus100/fin_servo_parameters.hpp"
 #include "plants/remus100/remus100.hpp"
 
 namespace afsmc::plants::remus100 {
-
-//! Prestero's fin limit, 13.6° [rad] (CSV delta_max; thesis Tab. 2.2/A.5). Fossen's REMUS models
-//! use 15° or 20°: a scenario may choose.
-inline constexpr double kPresteroFinLimit = deg2rad(13.6);
-
-//! Servo model of both fin pairs (stern planes and rudders share it): first-order lag, then rate
-//! limit, then amplitude limit.
-struct FinActuatorParameters {
-  double amplitude_limit = kPresteroFinLimit;  //!< |δ| ≤ δ_max > 0 [rad] (+inf = none)
-  double rate_limit = 0.0;                     //!< |δ̇| ≤ this ≥ 0 [rad/s]; 0 or +inf = none
-  double time_constant = 0.0;  //!< lag τ ≥ 0 [s], τ·δ̇ + δ = δ_cmd; 0 = none
-
-  //! Throws ParameterError naming the offending parameter.
-  void validate() const {
-    require(!std::isnan(amplitude_limit) && amplitude_limit > 0.0, "amplitude_limit",
-            "must be > 0 (or +inf)");
-    require(!std::isnan(rate_limit) && rate_limit >= 0.0, "rate_limit",
-            "must be >= 0 (0 or +inf: no rate limit)");
-    require_non_negative(time_constant, "time_constant");
-  }
-};
 
 //! The fin actuators: parameters plus their state, the actual deflections δ = [δs, δr] [rad]
 //! that the plant sees. advance(command, h) moves them over one integration step h with the

@@ -12,6 +12,7 @@
 #include "afsmc/disturbance/ocean_current.hpp"
 #include "afsmc/math/angle.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
+#include "plants/remus100/channel_names.hpp"
 #include "plants/remus100/fin_actuator.hpp"
 #include "plants/remus100/remus100.hpp"
 #include "plants/remus100/sensor_noise.hpp"
@@ -35,7 +36,7 @@ class Vehicle {
   using Inputs = VehicleInputs;
   using Measurement = plants::remus100::Measurement;
   static constexpr std::size_t channel_count = 2;
-  static constexpr std::size_t depth = 0, heading = 1;
+  static constexpr std::size_t depth = kDepthChannel, heading = kHeadingChannel;
 
   Vehicle(Remus100 dynamics, FinActuator fins, OceanCurrent current, const SensorNoise& sensors,
           State initial)
@@ -45,8 +46,10 @@ class Vehicle {
         sensors_(sensors),
         initial_(std::move(initial)) {
     const double limit = fins_.parameters().amplitude_limit;
-    channels_[depth] = {"depth", "z", "z_ref", "delta_s", "m", false, limit};
-    channels_[heading] = {"heading", "psi", "psi_ref", "delta_r", "rad", true, limit};
+    channels_[depth] = {
+        std::string(kChannelNames[depth]), "z", "z_ref", "delta_s", "m", false, limit};
+    channels_[heading] = {
+        std::string(kChannelNames[heading]), "psi", "psi_ref", "delta_r", "rad", true, limit};
   }
 
   [[nodiscard]] State initial_state() const { return initial_; }

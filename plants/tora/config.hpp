@@ -70,9 +70,9 @@ inline constexpr ReferenceUnits kPlatformUnits{"nd", "nd", "nd", 1.0};
 inline void describe(schema::Visitor& v, ToraConfig& c) {
   v.table("tora", "TORA: coupling, initial state, model errors",
           [&](schema::Visitor& t) { describe(t, c.plant); });
-  v.table("platform", "the platform's displacement, reached through the rotor angle",
+  v.table(Tora::channel_name, "the platform's displacement, reached through the rotor angle",
           [&](schema::Visitor& t) {
-            chain::describe(t, c.platform, kPlatformUnits, "platform", Tora::rz, Tora::rx);
+            chain::describe(t, c.platform, kPlatformUnits, Tora::channel_name, Tora::rz, Tora::rx);
           });
   v.table("acceptance", "what a run must do to pass",
           [&](schema::Visitor& t) { chain::describe(t, c.acceptance, "nd", "xi"); });

@@ -35,7 +35,7 @@ namespace afsmc::plants::tora {
   Tora::State q0;
   q0 << p.xi0_nd, p.xi_dot0_nd, deg2rad(p.theta0_deg), p.theta_dot0_nd;
   return chain::make_chain_run(physics, nominal, q0, c.platform, c.acceptance, s,
-                               {"platform", "platform", "theta", "nd", kPlatformUnits, {}});
+                               {"platform", "theta", "nd", kPlatformUnits, {}});
 }
 
 }  // namespace afsmc::plants::tora

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/math/dual.hpp"
@@ -61,8 +63,12 @@ class Tora {
     return dq;
   }
 
+  //! Its channel's name, which is its scenario table ([platform]).
+  static constexpr std::string_view channel_name = "platform";
+
   [[nodiscard]] sim::ChannelSpec channel() const {
-    return {"platform", "xi", "xi_ref", "torque", "nd", false, p_.torque_limit, "nd"};
+    return {std::string(channel_name), "xi", "xi_ref", "torque", "nd", false,
+            p_.torque_limit,           "nd"};
   }
 
   //! The platform at its stops.

@@ -27,6 +27,7 @@ concept Benchmark = requires(const B& b, const typename B::State& q, double u) {
   { B::input_words } -> std::convertible_to<std::array<const char*, 2>>;
   { b.dynamics(q, u) }
   noexcept->std::same_as<typename B::State>;
+  { B::channel_name } -> std::convertible_to<std::string_view>;
   { b.channel() } -> std::convertible_to<sim::ChannelSpec>;
   { b.divergence(q) }
   noexcept->std::same_as<const char*>;

@@ -16,11 +16,10 @@ namespace afsmc::chain {
 
 //! How a chain plant's run is named and judged beyond its configuration.
 struct ChainRunSpec {
-  std::string channel_table;  //!< the scenario table of its channel, e.g. "position"
-  std::string suffix;         //!< of the law's columns, e.g. "ball"
-  std::string x1_column;      //!< the driven output's column, e.g. "alpha"
-  std::string s_unit;         //!< the unit of s (of x₁'s rate), e.g. "rad/s"
-  ReferenceUnits units;       //!< of the channel's reference
+  std::string suffix;     //!< of the law's columns, e.g. "ball"
+  std::string x1_column;  //!< the driven output's column, e.g. "alpha"
+  std::string s_unit;     //!< the unit of s (of x₁'s rate), e.g. "rad/s"
+  ReferenceUnits units;   //!< of the channel's reference
   std::vector<sim::AcceptanceSpec::FinalBound> finals;  //!< end-of-run bounds (may be none)
 };
 
@@ -42,9 +41,11 @@ template <class B>
                                                        const ChainRunSpec& spec) {
   const sim::LoopTiming timing =
       renamed("simulation", {}, [&] { return sim::LoopTiming::of(simulation); });
+  // The channel's name is its scenario table (B::channel_name, e.g. "position"): one name.
+  const std::string table(B::channel_name);
   ChainPlant<B> plant(physics, initial);
   const double u_max = plant.channel(0).actuator_limit;
-  ChainAutopilot<B> autopilot = renamed(spec.channel_table, {}, [&] {
+  ChainAutopilot<B> autopilot = renamed(table, {}, [&] {
     ChainSurface<B> surface(nominal, surface_gains(channel));
     // d = sgn(∂ṡ/∂u) at the equilibrium, for the laws that take it from the model; the AFSMC's
     // own `direction` must agree (a wrong d drives s away: the run would fail for no reason
@@ -57,8 +58,8 @@ template <class B>
     return ChainAutopilot<B>(std::move(surface), make_law(channel.laws, {u_max, d}), spec.suffix,
                              spec.x1_column, spec.s_unit);
   });
-  ReferenceSignal reference = renamed(spec.channel_table + ".reference", {},
-                                      [&] { return to_signal(channel.reference, spec.units); });
+  ReferenceSignal reference =
+      renamed(table + ".reference", {}, [&] { return to_signal(channel.reference, spec.units); });
   using Loop = sim::SampledLoop<ChainPlant<B>, ChainAutopilot<B>>;
   using Run = sim::LoopRun<ChainPlant<B>, ChainAutopilot<B>>;
   return std::make_unique<Run>(
