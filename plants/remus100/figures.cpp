@@ -106,23 +106,7 @@ SeriesPlan plan_series(const std::vector<std::string>& columns, const FigureOpti
          has("psi") ? "reference ψ_d, at its angle nearest ψ (the error is ssa(ψ_d − ψ)) [°]"
                     : "reference ψ_d [°]"});
   plan.add_group(std::move(tracking));
-  std::vector<Series> fins;
-  for (const Fin& f : remus_fins()) {
-    const auto value = [&](const std::string& c) {
-      return f.degrees ? deg_of(c) : fmt::format("({})", col(c));
-    };
-    if (has(f.actual.c_str()))
-      fins.push_back({f.actual, value(f.actual), fmt::format("{} [{}]", f.actual, f.unit)});
-    if (has(f.command.c_str()))
-      fins.push_back({f.command,
-                      !has(f.actual.c_str()) ? value(f.command)
-                      : f.degrees ? fmt::format("(differs({}, {}))", col(f.command), col(f.actual))
-                                  : fmt::format("(differs_by({}, {}, {}))", col(f.command),
-                                                col(f.actual), f.limit),
-                      fmt::format("{} where it differs from {} visibly, else NaN [{}]", f.command,
-                                  f.actual, f.unit)});
-  }
-  plan.add_group(std::move(fins));
+  plan.add_group(io::actuator_series(columns, remus_fins()));
   if (has("x") && has("y") && has("z"))
     plan.add_group({{"path_x", "(column(\"x\"))", "north x [m]"},
                     {"path_y", "(column(\"y\"))", "east y [m]"},

@@ -37,6 +37,31 @@ sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column) 
   return {column, column, column, ""};
 }
 
+std::vector<Series> actuator_series(const std::vector<std::string>& columns,
+                                    const std::vector<Fin>& fins) {
+  const auto has = [&](const std::string& name) {
+    return std::find(columns.begin(), columns.end(), name) != columns.end();
+  };
+  std::vector<Series> series;
+  for (const Fin& f : fins) {
+    const auto value = [&](const std::string& c) {
+      return f.degrees ? deg_of(c) : fmt::format("({})", col(c));
+    };
+    if (has(f.actual))
+      series.push_back({f.actual, value(f.actual), fmt::format("{} [{}]", f.actual, f.unit)});
+    if (has(f.command))
+      series.push_back(
+          {f.command,
+           !has(f.actual) ? value(f.command)
+           : f.degrees
+               ? fmt::format("(differs({}, {}))", col(f.command), col(f.actual))
+               : fmt::format("(differs_by({}, {}, {}))", col(f.command), col(f.actual), f.limit),
+           fmt::format("{} where it differs from {} visibly, else NaN [{}]", f.command, f.actual,
+                       f.unit)});
+  }
+  return series;
+}
+
 std::string col(std::string_view name) {
   return fmt::format("column(\"{}\")", name);
 }

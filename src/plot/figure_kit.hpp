@@ -78,6 +78,11 @@ struct Fin {
   bool degrees = true;
 };
 
+//! The series of the actuators' columns the run has: each actual, and its command where it
+//! differs from the actual visibly (else NaN), in the unit shown.
+[[nodiscard]] std::vector<Series> actuator_series(const std::vector<std::string>& columns,
+                                                  const std::vector<Fin>& fins);
+
 //! The curve styles of the run figures: what was measured, its reference, any other line.
 inline constexpr const char* kMeasured = "with lines ls 1";
 inline constexpr const char* kReference = "with lines ls 2";

@@ -68,23 +68,7 @@ SeriesPlan plan_series(const std::vector<std::string>& columns, const FigureOpti
   };
   SeriesPlan plan;
   if (!has("t")) return plan;
-  std::vector<Series> fins;
-  for (const Fin& f : fins_of(options)) {
-    const auto value = [&](const std::string& c) {
-      return f.degrees ? deg_of(c) : fmt::format("({})", col(c));
-    };
-    if (has(f.actual))
-      fins.push_back({f.actual, value(f.actual), fmt::format("{} [{}]", f.actual, f.unit)});
-    if (has(f.command))
-      fins.push_back({f.command,
-                      !has(f.actual) ? value(f.command)
-                      : f.degrees ? fmt::format("(differs({}, {}))", col(f.command), col(f.actual))
-                                  : fmt::format("(differs_by({}, {}, {}))", col(f.command),
-                                                col(f.actual), f.limit),
-                      fmt::format("{} where it differs from {} visibly, else NaN [{}]", f.command,
-                                  f.actual, f.unit)});
-  }
-  plan.add_group(std::move(fins));
+  plan.add_group(actuator_series(columns, fins_of(options)));
   for (const FigureOptions::Channel& c : options.channels) {
     std::vector<Series> group;
     sim::ColumnInfo out = column_words(options, c.spec.output);
