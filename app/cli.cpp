@@ -53,18 +53,22 @@ namespace fs = std::filesystem;
 using afsmc::app::print_error;
 using afsmc::sim::RunStatus;
 
-constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3, kInterrupted = 130;
+constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3, kAcceptanceFailed = 4,
+              kInterrupted = 130;
 
 // The exit statuses, as `afsmc --help` prints them (docs/outputs.md has the same list).
 constexpr const char* kExitStatusHelp =
     "Exit status:\n"
-    "  0    done (campaign, sweep: the runs were flown; their failures are data)\n"
+    "  0    done: every run passed its acceptance (campaign, sweep: the runs were flown;\n"
+    "       their verdicts are data, counted in the summary)\n"
     "  1    an error that is not the input's (e.g. a folder not writable, a full disk), or\n"
     "       figures gnuplot could not draw (the data is published; the message names them)\n"
     "  2    bad input, nothing written: the message names the file, line, column and key; also\n"
     "       an --out that afsmc may not replace (not its own folder: --force) or that another\n"
     "       afsmc process is writing\n"
     "  3    a run diverged (run, compare, paper); its outputs up to the last finite row are kept\n"
+    "  4    the runs finished but one failed its acceptance (run, compare, paper): a tolerance\n"
+    "       not held over its judged window, an actuator beyond its limit; outputs published\n"
     "  130  interrupted by SIGINT or SIGTERM: run, compare and paper publish nothing; campaign\n"
     "       and sweep publish the runs completed, marked interrupted\n"
     "Docs: docs/outputs.md (every file, column and key), docs/scenarios.md (every key).";
@@ -127,11 +131,15 @@ std::vector<std::string> wait_for_figures(io::FigureRenderer& figures, const cha
 }
 
 // The exit status of a command whose folder is published: a divergence first, then figures
-// that were asked for and not drawn (named on stderr).
+// that were asked for and not drawn (named on stderr), then a failed acceptance.
 int exit_status(const std::vector<RunSummary>& runs, const std::vector<std::string>& failed) {
   for (const auto& r : runs)
     if (r.status.code == RunStatus::Code::diverged) return kDiverged;
-  if (failed.empty()) return kOk;
+  if (failed.empty()) {
+    for (const auto& r : runs)
+      if (!r.acceptance.passed()) return kAcceptanceFailed;
+    return kOk;
+  }
   std::fprintf(stderr,
                "error: %zu figure%s not drawn (%s): the folder holds the data and every figure's "
                "script; draw them with `gnuplot figures.gp` in its figures/ folder, or raise "
@@ -172,8 +180,9 @@ RunSummary run_one(const io::ReadScenario& read, sim::Run& run, const fs::path& 
   }
   std::string verdict;
   for (const io::ChannelAcceptance& c : r.acceptance.channels)
-    verdict +=
-        fmt::format("{}{} {}", verdict.empty() ? "" : ", ", c.name, c.passed ? "held" : "NOT held");
+    verdict += fmt::format("{}{} {} {:.1f} s", verdict.empty() ? "" : ", ", c.name,
+                           c.passed ? "held from" : "NOT held from",
+                           c.passed ? c.held_from_s : c.judged_from_s);
   r.line = fmt::format(
       "{}: {} at t = {:.2f} s{}{}; acceptance {} ({}); outputs in {}\n", file.string(),
       sim::to_string(r.status.code), r.status.t, r.status.reason.empty() ? "" : ": ",
@@ -221,9 +230,9 @@ std::string summary_markdown(const std::vector<RunSummary>& runs) {
   for (const io::ChannelAcceptance& a : runs.front().acceptance.channels)
     within.push_back(fmt::format("{} within ±{:g}{} of its reference", a.name, a.tolerance,
                                  a.unit == "deg" ? "°" : " " + a.unit));
-  md +=
-      fmt::format("Acceptance: {}, held to the end of the run; no NaN; {}s within their limit.\n\n",
-                  fmt::join(within, " and "), fin);
+  md += fmt::format("Acceptance: {}, held {}; no NaN; {}s within their limit.\n\n",
+                    fmt::join(within, " and "), io::judged_window_words(runs.front().acceptance),
+                    fin);
   md += "| case | status |";
   for (const auto& c : channels)
     md += fmt::format(" {0} held from [s] | final {0} error [{1}] |", c.name, shown_unit(c, false));

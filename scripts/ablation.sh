@@ -39,7 +39,8 @@ for c in "${!cases[@]}"; do
            "$afsmc run $here/scenarios/$file.toml --no-figures --out $out/runs/c${c}v${v}-1h --set simulation.duration_s=3600 --set simulation.log_period_s=10 $sets $extra")
   done
 done
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1 || { echo "failed: {}" >&2; exit 255; }'
+printf '%s\n' "${jobs[@]}" | # exit 4: the run finished and failed its acceptance (the table says so)
+xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1; s=$?; test $s -eq 0 -o $s -eq 4 || { echo "failed: {}" >&2; exit 255; }'
 /usr/bin/python3 - "$out" "${#cases[@]}" "${#variants[@]}" "${cases[@]}" "${variants[@]}" <<'PY'
 import json, sys
 out, nc, nv = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])

@@ -24,7 +24,8 @@ for a in "${!actuators[@]}"; do
     jobs+=("$afsmc run $here/scenarios/$file.toml --no-figures --out $out/runs/a${a}l${l} --set depth.controller=$law --set heading.controller=$law $sets")
   done
 done
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1 || { echo "failed: {}" >&2; exit 255; }'
+printf '%s\n' "${jobs[@]}" | # exit 4: the run finished and failed its acceptance (the table says so)
+xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1; s=$?; test $s -eq 0 -o $s -eq 4 || { echo "failed: {}" >&2; exit 255; }'
 /usr/bin/python3 - "$out" "${#actuators[@]}" "${#laws[@]}" "${actuators[@]}" "${laws[@]}" <<'PY'
 import json, sys
 out, na, nl = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])

@@ -30,8 +30,8 @@ for p in "${!plants[@]}"; do
     done
   done
 done
-# A run that fails its acceptance exits 1 (diverged: 3); the table says which.
-printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1; test $? -le 3 || { echo "failed: {}" >&2; exit 255; }'
+# A run that diverges exits 3, one that fails its acceptance 4; the table says which.
+printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} sh -c '{} > /dev/null 2>&1; s=$?; test $s -eq 0 -o $s -eq 3 -o $s -eq 4 || { echo "failed: {}" >&2; exit 255; }'
 /usr/bin/python3 - "$out" "${plants[@]}" "${cases[@]}" "${laws[@]}" <<'PY'
 import json, sys
 out, args = sys.argv[1], sys.argv[2:]

@@ -19,9 +19,9 @@ done
 "$afsmc" run "$here/scenarios/paper-disturbed.toml" --no-figures --out "$out/pure" "${noise[@]}" > /dev/null 2> "$out/pure.log" &
 pure=$!
 "$afsmc" run "$here/scenarios/robust-disturbed.toml" --no-figures --out "$out/boundary" \
-  --set vehicle.fin_coefficient_factor=2.0 "${noise[@]}" "${old[@]}" > /dev/null 2> "$out/boundary.log"
-wait "$pure"
-"$afsmc" run "$here/scenarios/robust-disturbed.toml" --no-figures --out "$out/robust" "${noise[@]}" > /dev/null 2> "$out/robust.log"
+  --set vehicle.fin_coefficient_factor=2.0 "${noise[@]}" "${old[@]}" > /dev/null 2> "$out/boundary.log" || [ $? -eq 4 ]   # 4: flown, acceptance failed
+wait "$pure" || [ $? -eq 4 ]
+"$afsmc" run "$here/scenarios/robust-disturbed.toml" --no-figures --out "$out/robust" "${noise[@]}" > /dev/null 2> "$out/robust.log" || [ $? -eq 4 ]
 gnuplot <<GP
 set terminal pngcairo size 1000,640 font "DejaVu Sans,11"
 set output "$here/docs/figures/soak-24h.png"

@@ -63,7 +63,7 @@ struct BallBeamConfig {
     c.laws.get<SmcLaw>().delta = 1.0;
     return c;
   }();
-  chain::ChainAcceptanceConfig acceptance{0.01, 10.0};
+  chain::ChainAcceptanceConfig acceptance{0.01, 10.0, 5.0};  // hold: a quarter of its 20 s run
 
   bool operator==(const BallBeamConfig&) const = default;
 };

@@ -54,7 +54,7 @@ inline void describe(schema::Visitor& v, CartPolePlantConfig& c) {
 //! [acceptance] of the cart–pole: the cart within tolerance of its target once settled, and the
 //! pole upright at the end.
 struct CartPoleAcceptanceConfig {
-  chain::ChainAcceptanceConfig cart{0.05, 15.0};
+  chain::ChainAcceptanceConfig cart{0.05, 15.0, 7.5};  // hold: a quarter of its 30 s run
   double pole_tolerance_deg = 1.0;
 
   bool operator==(const CartPoleAcceptanceConfig&) const = default;

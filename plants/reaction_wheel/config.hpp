@@ -53,7 +53,7 @@ inline void describe(schema::Visitor& v, ReactionWheelPlantConfig& c) {
 //! [acceptance] of the reaction wheel pendulum: the wheel's speed within tolerance of its
 //! reference once settled, and the pendulum upright at the end.
 struct ReactionWheelAcceptanceConfig {
-  chain::ChainAcceptanceConfig wheel{2.0, 20.0};
+  chain::ChainAcceptanceConfig wheel{2.0, 20.0, 15.0};  // hold: a quarter of its 60 s run
   double pendulum_tolerance_deg = 0.5;
 
   bool operator==(const ReactionWheelAcceptanceConfig&) const = default;

@@ -183,7 +183,8 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
   const AcceptanceConfig& a = c.acceptance;
   return std::make_unique<sim::LoopRun<Vehicle, Autopilot>>(
       make_loop(c, s),
-      sim::AcceptanceSpec{{a.depth_tolerance_m, a.heading_tolerance_deg}, a.settle_s, {}});
+      sim::AcceptanceSpec{
+          {a.depth_tolerance_m, a.heading_tolerance_deg}, a.settle_s, a.hold_s, {}});
 }
 
 }  // namespace afsmc::plants::remus100

@@ -10,6 +10,7 @@
 
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
+#include "afsmc/schema/acceptance_window.hpp"
 #include "afsmc/schema/schema.hpp"
 #include "plants/remus100/channel_names.hpp"
 #include "plants/remus100/fin_servo_parameters.hpp"
@@ -287,6 +288,7 @@ struct AcceptanceConfig {
   double depth_tolerance_m = 0.5;
   double heading_tolerance_deg = 1.0;
   double settle_s = schema::kInf;
+  double hold_s = 50.0;  // a quarter of the paper's 200 s runs
 
   bool operator==(const AcceptanceConfig&) const = default;
 };
@@ -296,10 +298,7 @@ inline void describe(schema::Visitor& v, AcceptanceConfig& a) {
            {"m", schema::kPositive, "|z_ref - z| allowed once settled"});
   v.number("heading_tolerance_deg", a.heading_tolerance_deg,
            {"deg", schema::kPositive, "|ssa(psi_ref - psi)| allowed once settled"});
-  v.number("settle_s", a.settle_s,
-           {"s", schema::kPositiveOrInf,
-            "within this long after each transition of the references ends, the error must be "
-            "within tolerance and stay so until the next transition (inf: by the end)"});
+  schema::describe_acceptance_window(v, a.settle_s, a.hold_s);
 }
 
 //! Everything a REMUS 100 run needs beyond the simulation's timing.

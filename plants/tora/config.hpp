@@ -60,7 +60,7 @@ struct ToraConfig {
     c.laws.get<SmcLaw>() = {0.5, 0.1};
     return c;
   }();
-  chain::ChainAcceptanceConfig acceptance{0.05, 150.0};
+  chain::ChainAcceptanceConfig acceptance{0.05, 150.0, 50.0};  // hold: a quarter of 200
 
   bool operator==(const ToraConfig&) const = default;
 };

@@ -29,7 +29,7 @@ def cli_run(scenario: Path, out: Path, *sets: str) -> Path:
     for s in sets:
         args += ["--set", s]
     done = subprocess.run(args, capture_output=True, text=True)
-    assert done.returncode in (0, 1, 3), done.stderr  # passed, failed acceptance, diverged
+    assert done.returncode in (0, 3, 4), done.stderr  # passed, diverged, failed acceptance
     return out
 
 

@@ -157,6 +157,7 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
     JsonMembers j(acceptance, 4);
     j.boolean("passed", a.passed() && status.code == sim::RunStatus::Code::finished);
     j.number("settle_s", a.settle_s);
+    j.number("hold_s", a.hold_s);
     j.boolean("finite", a.finite);
     for (std::size_t i = 0; i < a.channels.size(); ++i) {
       const ChannelAcceptance& c = a.channels[i];
@@ -168,6 +169,7 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
       j.text("unit", c.unit);
       j.number("tolerance", c.tolerance);
       j.number("held_from_s", c.held_from_s);
+      j.number("judged_from_s", c.judged_from_s);
       j.number("final_error", c.final_error);
       j.number("max_settled_error", c.max_settled_error);
       j.number("max_abs_actuator_" + unit_in_name(unit), actuator);

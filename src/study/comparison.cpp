@@ -94,17 +94,20 @@ std::string comparison_markdown(const std::string& scenario,
       md += "---|";
     md += "\n";
     for (const auto& e : entries) {
-      md += fmt::format("| {} | {} | {} |", md_cell(e.controller), e.status,
-                        e.acceptance.passed() ? "yes" : "no");
+      md += fmt::format(
+          "| {} | {} | {} |", md_cell(e.controller), e.status,
+          c < e.acceptance.channels.size() && e.acceptance.channels[c].passed ? "yes" : "no");
       for (const MetricField& f : fields(e, c))
         md += fmt::format(" {} |", table_number(f.value));
       md += "\n";
     }
   }
-  md +=
-      "\n`passed`: each channel held within its tolerance to the end, its actuator within its "
+  md += fmt::format(
+      "\n`passed`: the channel held within its tolerance {} to its end, its actuator within its "
       "limit. high_frequency_power: power of the actual actuator signal above 1 Hz (chattering "
-      "index).\n";
+      "index).\n",
+      entries.empty() ? std::string("where judged")
+                      : judged_window_words(entries.front().acceptance));
   return md;
 }
 

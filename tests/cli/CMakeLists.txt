@@ -28,6 +28,17 @@ add_test(NAME cli.diverged_exit_3
          COMMAND ${expect} 3 "diverged" $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml
                  --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/diverged --set depth.controller=fixed
                  --set depth.fixed.deflection_deg=13 --set vehicle.coefficients.Mqq=0 --set vehicle.coefficients.Muq=20)
+# A run that finishes and fails its acceptance exits 4 with its outputs published: servo-lag's
+# heading limit-cycles by about ±4° to the end of the run (inside ±1° at some last samples, which
+# the old "at the end" rule passed); the final 50 s window catches it for both laws.
+add_test(NAME cli.acceptance_failed_exit_4
+         COMMAND ${expect} 4 "heading NOT held from 150\\.0 s\\); outputs in .*servo_lag/smc" $<TARGET_FILE:afsmc> compare
+                 ${PROJECT_SOURCE_DIR}/scenarios/servo-lag.toml --controllers afsmc,smc --no-figures
+                 --force --out ${CMAKE_CURRENT_BINARY_DIR}/servo_lag)
+add_test(NAME cli.acceptance_old_rule_passes_the_limit_cycle
+         COMMAND ${expect} 0 "acceptance passed" $<TARGET_FILE:afsmc> run
+                 ${PROJECT_SOURCE_DIR}/scenarios/servo-lag.toml --no-figures --force
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/servo_lag_old_rule --set acceptance.hold_s=0)
 # A non-finite value is never data: s_pitch = -inf from the first sample ends the run (exit 3)
 # before any row is written.
 add_test(NAME cli.non_finite_is_divergence
@@ -91,6 +102,9 @@ add_test(NAME scripts.benchmarks
 # a header and 2 × 35, 2 × 35, 2 × 20 points), and sweeps.md tabulates them.
 add_test(NAME scripts.benchmark_sweeps
          COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-sweeps && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-sweeps.sh $d > /dev/null && test $(grep -c '^| ' $d/sweeps.md) -eq 4 && test $(wc -l < $d/ball-beam/grid.csv) -eq 71 && test $(wc -l < $d/cart-pole/grid.csv) -eq 71 && test $(wc -l < $d/tora/grid.csv) -eq 41 && test -s $d/cart-pole/afsmc/envelope.csv")
+# The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a header.
+add_test(NAME scripts.remus_study
+         COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
 # The ablation of docs/results.md runs and tabulates its 24 rows (8 forms × 3 cases).
 add_test(NAME scripts.ablation
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/ablation.sh ${CMAKE_CURRENT_BINARY_DIR}/ablation > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.md) -eq 27 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.csv) -eq 25")
@@ -129,5 +143,5 @@ endif()
 
 # ctest starts tests in decreasing COST (its measured times once a tree has run them): the long
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
-set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
+set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation scripts.remus_study
                      scripts.benchmark_sweeps PROPERTIES COST 20)

@@ -3,6 +3,7 @@
 # runs.csv for 1, 2 and 4 threads; each run has its own seed and draws, within their
 # distributions; another --seed gives other runs; the summary and figures are written.
 set -euo pipefail
+source "$(dirname "$0")/flies.sh"
 afsmc="$1"; scenario="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
 args=(campaign "$scenario" --set simulation.duration_s=20
@@ -45,7 +46,7 @@ fi
 # prints them) flies the very same run.
 "$afsmc" "${args[@]}" --runs 3 --keep-runs --no-figures --out "$work/keep" > /dev/null
 IFS=, read -r index seed k1 k2 k3 k4 k5 rest < <(sed -n 3p "$work/keep/runs.csv")
-"$afsmc" run "$scenario" --no-figures --out "$work/refly" --set simulation.duration_s=20 \
+flies "$afsmc" run "$scenario" --no-figures --out "$work/refly" --set simulation.duration_s=20 \
   --set vehicle.fin_coefficient_factor="$k1" --set vehicle.coefficients.Zuuds="$k2" \
   --set vehicle.z0_m="$k3" --set current.max_mps="$k4" --set depth.k1="$k5" \
   --set simulation.seed="$seed" > /dev/null

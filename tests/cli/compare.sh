@@ -2,9 +2,10 @@
 # compare.sh AFSMC SCENARIO WORKDIR: `afsmc compare` flies every controller on the same current
 # realization (the logged current columns are identical across the runs) and writes its tables.
 set -euo pipefail
+source "$(dirname "$0")/flies.sh"
 afsmc="$1"; scenario="$2"; work="$3"
 rm -rf "$work"
-"$afsmc" compare "$scenario" --controllers afsmc,smc,fixed --out "$work" --no-figures \
+flies "$afsmc" compare "$scenario" --controllers afsmc,smc,fixed --out "$work" --no-figures \
   --set simulation.duration_s=40 > "$work.stdout"
 for f in comparison.csv comparison.json comparison.md; do test -s "$work/$f"; done
 test "$(wc -l < "$work/comparison.csv")" -eq 4   # header + 3 controllers

@@ -6,6 +6,7 @@
 # Bad input found while assembling writes nothing; "outputs in" is printed only once published;
 # SIGINT/SIGTERM of a run leaves nothing; an interrupted sweep says so in every file it writes.
 set -uo pipefail
+source "$(dirname "$0")/flies.sh"
 afsmc="$1"; scenario="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -49,16 +50,16 @@ before=$(snapshot proj)
 test "$before" = "$(snapshot proj)" || fail "a refused --out touched the working folder"
 
 # 3. afsmc's own folder is replaced whole, by any command; an empty folder is taken.
-"$afsmc" run "$scenario" --out own "${short[@]}" > /dev/null 2>&1 || fail "first run"
+flies "$afsmc" run "$scenario" --out own "${short[@]}" > /dev/null 2>&1 || fail "first run"
 test -f own/afsmc-manifest.json && test -d own/figures || fail "no manifest or figures: $(ls own)"
 grep -q '"command": "run"' own/afsmc-manifest.json || fail "manifest: $(cat own/afsmc-manifest.json)"
 grep -q '"trajectory.csv"' own/afsmc-manifest.json || fail "the manifest lists no trajectory.csv"
 "$afsmc" campaign "$scenario" --runs 2 --no-figures --out own "${short[@]}" > /dev/null || fail "campaign into own"
 test -f own/runs.csv && test ! -e own/trajectory.csv && test ! -e own/figures || fail "own holds a mix: $(ls own)"
 "$afsmc" sweep "$scenario" --grid current.mean_mps=0:1:2 --no-figures --out own "${short[@]}" > /dev/null || fail "sweep into own"
-"$afsmc" compare "$scenario" --controllers afsmc,smc --no-figures --out own "${short[@]}" > /dev/null || fail "compare into own"
+flies "$afsmc" compare "$scenario" --controllers afsmc,smc --no-figures --out own "${short[@]}" > /dev/null || fail "compare into own"
 test -f own/comparison.md && test ! -e own/grid.csv || fail "own holds a mix: $(ls own)"
-mkdir empty && "$afsmc" run "$scenario" --no-figures --out empty "${short[@]}" > /dev/null || fail "an empty folder was refused"
+mkdir empty && flies "$afsmc" run "$scenario" --no-figures --out empty "${short[@]}" > /dev/null || fail "an empty folder was refused"
 
 # 4. A file the user put into an afsmc folder makes it the user's: refused; --force replaces it.
 echo mine > own/afsmc/notes.txt
@@ -70,7 +71,7 @@ rmdir own/mine
 printf '{"afsmc_output_folder": 1}\n' > forged && mkdir forged-dir && mv forged forged-dir/afsmc-manifest.json
 echo x > forged-dir/data.csv
 expect 2 "holds files afsmc did not write" "$afsmc" run "$scenario" --no-figures --out forged-dir "${short[@]}"
-"$afsmc" run "$scenario" --no-figures --out own --force "${short[@]}" > /dev/null || fail "--force refused"
+flies "$afsmc" run "$scenario" --no-figures --out own --force "${short[@]}" > /dev/null || fail "--force refused"
 test ! -e own/afsmc && test -f own/trajectory.csv || fail "--force did not replace the folder"
 
 # 5. Links: a symbolic link as --out is refused (the link and its target untouched); a lock that
@@ -109,7 +110,7 @@ expect 2 "the folder's name has 250 bytes; at most 246" "$afsmc" run "$scenario"
 test -z "$(ls -A | grep -- "$long")" || fail "a lock or folder was left for the long name"
 mkdir longname && cd longname || exit 1
 printf 'name = "%s"\n[simulation]\nduration_s = 2.0\n' "$(printf 'é%.0s' $(seq 1 200))" > long.toml
-"$afsmc" run long.toml --no-figures > /dev/null 2>&1 || fail "a scenario with a long name did not run"
+flies "$afsmc" run long.toml --no-figures > /dev/null 2>&1 || fail "a scenario with a long name did not run"
 test "$(ls out | wc -l)" -eq 1 && test -f "out/$(ls out)/trajectory.csv" || fail "no folder under out/"
 test "$(ls out | head -1 | wc -c)" -le 201 || fail "the default folder's name is too long"
 ls out | iconv -f UTF-8 -t UTF-8 > /dev/null || fail "the default folder's name was cut inside a character"

@@ -4,14 +4,15 @@
 # leaves is cleaned; default folders stay under out/; bad inputs are refused before anything is
 # written.
 set -uo pipefail
+source "$(dirname "$0")/flies.sh"
 afsmc="$1"; scenario="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 
 # A reused folder is replaced as a whole: no figures of the previous run remain.
-"$afsmc" run "$scenario" --out d --set simulation.duration_s=5 > /dev/null 2>&1 || fail "first run"
+flies "$afsmc" run "$scenario" --out d --set simulation.duration_s=5 > /dev/null 2>&1 || fail "first run"
 test -d d/figures || fail "the first run made no figures"
-"$afsmc" run "$scenario" --out d --set simulation.duration_s=5 --no-figures > /dev/null || fail "second run"
+flies "$afsmc" run "$scenario" --out d --set simulation.duration_s=5 --no-figures > /dev/null || fail "second run"
 test ! -e d/figures || fail "figures of the previous run were left beside the new data"
 grep -q 'duration_s = 5.0' d/scenario.resolved.toml || fail "not the second run's outputs"
 test -z "$(ls -A . | grep -v '^d$' | grep -v '^\.d\.lock$')" || fail "left behind: $(ls -A .)"
@@ -42,7 +43,7 @@ victim=$!
 for _ in $(seq 1 50); do [ -d .k.staging/runs ] && break; sleep 0.1; done
 sleep 0.3; kill -9 "$victim"; wait "$victim" 2>/dev/null
 test ! -e k || fail "a killed campaign left a complete-looking folder"
-"$afsmc" run "$scenario" --out k --no-figures --set simulation.duration_s=5 > /dev/null || fail "run after kill"
+flies "$afsmc" run "$scenario" --out k --no-figures --set simulation.duration_s=5 > /dev/null || fail "run after kill"
 test ! -e .k.staging || fail "the killed campaign's staging folder was left"
 test -f k/trajectory.csv && test ! -e k/runs || fail "k holds a mix"
 
@@ -54,7 +55,7 @@ test ! -e f && test ! -e .f.staging || fail "a partial folder was left under the
 
 # A scenario's name never writes outside out/.
 printf 'name = "../../escaped"\n[simulation]\nduration_s = 2.0\n' > evil.toml
-"$afsmc" run evil.toml --no-figures > /dev/null || fail "run of evil.toml"
+flies "$afsmc" run evil.toml --no-figures > /dev/null || fail "run of evil.toml"
 test ! -e ../escaped && test ! -e ../../escaped && test ! -e escaped || fail "outputs escaped out/"
 test "$(ls out | wc -l)" -eq 1 || fail "expected one folder under out/: $(ls out)"
 test -f "out/$(ls out)/trajectory.csv" || fail "no outputs under out/"

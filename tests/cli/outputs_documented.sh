@@ -6,6 +6,7 @@
 # A law's parameters in metrics.json are its scenario keys: they may be documented in
 # docs/scenarios.md (the key reference) instead.
 set -uo pipefail
+source "$(dirname "$0")/flies.sh"
 afsmc="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 scenario="$src/scenarios/paper-nominal.toml"
@@ -13,12 +14,12 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 short=(--set simulation.duration_s=2 --no-figures)
 for law in afsmc smc pid integral_smc fixed; do
-  "$afsmc" run "$scenario" --set depth.controller=$law --set heading.controller=$law "${short[@]}" \
+  flies "$afsmc" run "$scenario" --set depth.controller=$law --set heading.controller=$law "${short[@]}" \
     --out "run-$law" > /dev/null || fail "run with $law"
 done
-"$afsmc" run "$src/scenarios/robust-disturbed.toml" "${short[@]}" --out run-robust > /dev/null ||
+flies "$afsmc" run "$src/scenarios/robust-disturbed.toml" "${short[@]}" --out run-robust > /dev/null ||
   fail "robust run"
-"$afsmc" compare "$scenario" --controllers afsmc,smc "${short[@]}" --out compare > /dev/null ||
+flies "$afsmc" compare "$scenario" --controllers afsmc,smc "${short[@]}" --out compare > /dev/null ||
   fail "compare"
 "$afsmc" campaign "$scenario" --runs 3 --threads 1 "${short[@]}" --out campaign \
   --vary 'vehicle.fin_coefficient_factor=uniform(1,2)' > /dev/null || fail "campaign"

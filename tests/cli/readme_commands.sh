@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # readme_commands.sh SOURCE_DIR BUILD_DIR WORKDIR: every shell command of the README runs as
-# typed and exits 0. The ```sh blocks are read from README.md (continuation lines joined) and
+# typed and exits 0, or with the status its comment states ("(exit 4)": a run shown failing its
+# acceptance). The ```sh blocks are read from README.md (continuation lines joined) and
 # each command is run by bash in WORKDIR, where build/ is the build tree, scenarios/ the shipped
 # scenarios, scripts/ and examples/ the project's, so that the README's relative paths hold.
 # `bash scripts/setup.sh` and `bash scripts/test.sh` are what CI itself runs (the test would run
@@ -32,9 +33,12 @@ for c in "${commands[@]}"; do
       continue ;;
   esac
   echo "\$ $c"
-  if ! bash -c "$c" > out.log 2>&1; then
+  want=0
+  if [[ "$c" =~ \#.*\(exit\ ([0-9]+)\) ]]; then want=${BASH_REMATCH[1]}; fi
+  bash -c "$c" > out.log 2>&1; got=$?
+  if [ "$got" -ne "$want" ]; then
     tail -20 out.log
-    fail "README command failed: $c"
+    fail "README command exited $got (not $want): $c"
   fi
   ran=$((ran + 1))
 done

@@ -4,8 +4,10 @@
 // and the sanitizer builds). The paper and robust cases must also pass the acceptance of the
 // paper reproduction. Refresh one stored summary, after a deliberate change, with
 //   AFSMC_UPDATE_REGRESSION=NAME build/bin/output_tests --gtest_filter='*ShippedScenarios*'
-// (NAME: the scenario's file name without .toml): it prints what changed, key by key, and still
-// requires the acceptance.
+// (NAME: the scenario's file name without .toml): it prints what changed, key by key. The
+// acceptance verdict is part of the summary (`acceptance.passed`, 1 or 0: a scenario may be
+// shipped to show a failure, as servo-lag.toml is) and an update never flips it: a verdict that
+// changes must be edited in the stored file by hand, deliberately.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,6 +53,12 @@ std::map<std::string, double> summary(const afsmc::sim::Run& sim) {
   for (const std::string& c : finals)
     m["final." + c] = sim.trajectory().column(c).back();
   m["end_time"] = sim.status().t;
+  const afsmc::sim::Acceptance a = afsmc::io::evaluate_acceptance(sim);
+  m["acceptance.passed"] = a.passed() ? 1.0 : 0.0;
+  for (const auto& c : a.channels) {
+    m["acceptance." + c.name + ".held_from_s"] = c.held_from_s;
+    m["acceptance." + c.name + ".judged_from_s"] = c.judged_from_s;
+  }
   return m;
 }
 
@@ -120,8 +128,11 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
       out << k << " = " << v << '\n';
     std::cout << "wrote " << stored << (diff.str().empty() ? " (unchanged)\n" : ":\n")
               << diff.str();
-    EXPECT_TRUE(afsmc::io::evaluate_acceptance(*sim).passed())
-        << GetParam() << " no longer passes its acceptance: summary written, but look again";
+    if (const auto old = want.find("acceptance.passed"); old != want.end()) {
+      EXPECT_EQ(got.at("acceptance.passed"), old->second)
+          << GetParam() << ": the acceptance verdict changed; summary written, but look again "
+          << "(and edit acceptance.passed in " << stored << " if the change is meant)";
+    }
     return;
   }
   ASSERT_FALSE(want.empty()) << "no stored summary " << stored;
@@ -134,11 +145,6 @@ TEST_P(ShippedScenarios, MatchStoredSummaryAndAcceptance) {
       EXPECT_NEAR(actual, expected, 1e-12 + 1e-9 * std::abs(expected)) << key;
     }
   }
-  const auto acceptance = afsmc::io::evaluate_acceptance(*sim);
-  std::string held;
-  for (const auto& c : acceptance.channels)
-    held += " " + c.name + " held from " + std::to_string(c.held_from_s) + " s;";
-  EXPECT_TRUE(acceptance.passed()) << held;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScenarios, ::testing::ValuesIn(shipped_scenarios()),

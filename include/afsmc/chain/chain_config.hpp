@@ -7,6 +7,7 @@
 
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
+#include "afsmc/schema/acceptance_window.hpp"
 #include "afsmc/schema/schema.hpp"
 #include "afsmc/surface/chain_surface_gains.hpp"
 
@@ -64,6 +65,7 @@ inline void describe(schema::Visitor& v, ChainChannelConfig& c, const ReferenceU
 struct ChainAcceptanceConfig {
   double tolerance = 0.01;
   double settle_s = schema::kInf;
+  double hold_s = 0;  //!< each plant states its own (a quarter of its shipped run)
 
   bool operator==(const ChainAcceptanceConfig&) const = default;
 };
@@ -73,10 +75,7 @@ inline void describe(schema::Visitor& v, ChainAcceptanceConfig& a, std::string_v
   const std::string key = "tolerance_" + std::string(unit);
   const std::string doc = "|reference - " + std::string(output) + "| allowed once settled";
   v.number(key, a.tolerance, {unit, schema::kPositive, doc});
-  v.number("settle_s", a.settle_s,
-           {"s", schema::kPositiveOrInf,
-            "within this long after each transition of the reference ends, the error must be "
-            "within tolerance and stay so until the next transition (inf: by the end)"});
+  schema::describe_acceptance_window(v, a.settle_s, a.hold_s);
 }
 
 }  // namespace afsmc::chain

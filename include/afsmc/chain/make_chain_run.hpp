@@ -64,7 +64,8 @@ template <class B>
   using Run = sim::LoopRun<ChainPlant<B>, ChainAutopilot<B>>;
   return std::make_unique<Run>(
       Loop(std::move(plant), std::move(autopilot), {std::move(reference)}, timing),
-      sim::AcceptanceSpec{{acceptance.tolerance}, acceptance.settle_s, spec.finals});
+      sim::AcceptanceSpec{
+          {acceptance.tolerance}, acceptance.settle_s, acceptance.hold_s, spec.finals});
 }
 
 }  // namespace afsmc::chain

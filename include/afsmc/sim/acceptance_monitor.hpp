@@ -19,11 +19,14 @@
 namespace afsmc::sim {
 
 //! What a run must do to pass, per channel: the error r − y (ssa for angles) held within the
-//! channel's tolerance, in every stretch where its reference is steady, from settle_s after the
-//! stretch begins (+inf: by the stretch's end) until it ends.
+//! channel's tolerance in every stretch where its reference is steady, over the stretch's judged
+//! window: from the earlier of settle_s after the stretch begins and hold_s before it ends (the
+//! run's end for the last one) to its end — the whole stretch if it is shorter than hold_s.
+//! hold_s = 0 with settle_s = +inf judges the last sample only.
 struct AcceptanceSpec {
   std::vector<double> tolerance;  //!< per channel, in its unit; angles in degrees
   double settle_s = std::numeric_limits<double>::infinity();
+  double hold_s = 0;  //!< the final window of each stretch that must be held [s]
   //! A plant column that must end within ±limit of zero (e.g. a cart–pole's pole angle θ at the
   //! end of the run): its column, the limit in the unit shown (degrees for an angle), and whether
   //! it is an angle (compared as the smallest signed angle, in degrees).
@@ -33,6 +36,9 @@ struct AcceptanceSpec {
     bool angle = false;
   };
   std::vector<FinalBound> finals;
+  //! The time of the run's last row (the end of its last stretch); +inf: unknown, hold_s then
+  //! judges the stretches that end before it only. LoopRun sets it from the loop's timing.
+  double end_s = std::numeric_limits<double>::infinity();
 };
 
 //! One channel's verdict. Errors and tolerance in the channel's display unit (degrees for
@@ -44,8 +50,10 @@ struct ChannelAcceptance {
   //! From this logged time on the error stays within tolerance to the end of the last steady
   //! stretch of the reference (the end of the run for a constant one); NaN if not at its end.
   double held_from_s = 0;
+  //! Where the last steady stretch's judged window begins: held_from_s must not be later.
+  double judged_from_s = 0;
   double final_error = 0;        //!< r − y at the last logged sample
-  double max_settled_error = 0;  //!< max |r − y| where it is judged (finite settle_s), else NaN
+  double max_settled_error = 0;  //!< max |r − y| over the judged windows (NaN: none judged)
   double max_abs_actuator = 0;   //!< largest actual actuator deflection [its SI unit]
   bool passed = true;            //!< held in every steady stretch, actuator within its limit
 };
@@ -60,13 +68,14 @@ struct FinalAcceptance {
   bool passed = false;
 };
 
-//! The acceptance of a run: every channel holds its reference within tolerance in every steady
-//! stretch of the reference, settle_s after it begins (+inf: by its end); the plant's columns
-//! stay finite; every actuator within its limit; every final bound held at the last sample.
+//! The acceptance of a run: every channel holds its reference within tolerance over the judged
+//! window of every steady stretch of the reference (AcceptanceSpec); the plant's columns stay
+//! finite; every actuator within its limit; every final bound held at the last sample.
 struct Acceptance {
   std::vector<ChannelAcceptance> channels;
   std::vector<FinalAcceptance> finals;
   double settle_s = 0;
+  double hold_s = 0;
   bool finite = true;  //!< no NaN or infinity in the plant's columns
   [[nodiscard]] bool passed() const noexcept {
     return finite &&
@@ -101,8 +110,8 @@ struct Acceptance {
 
 //! Judges a run's acceptance row by row as it is logged (a sim::RowSink), so that no trajectory
 //! is kept: per channel it follows the steady stretch the sample lies in (begin ≤ t < end),
-//! when the error last entered the tolerance there (held_from_s), the largest error from the
-//! stretch's deadline (its first sample's time + settle_s) on, the largest actuator, and the
+//! when the error last entered the tolerance there (held_from_s), the largest error over the
+//! stretch's judged window (from its deadline on: AcceptanceSpec), the largest actuator, and the
 //! last error. result() may be asked at any time; it closes the open stretch in a copy.
 class AcceptanceMonitor final : public RowSink {
  public:
@@ -116,6 +125,8 @@ class AcceptanceMonitor final : public RowSink {
         plant_column_names_(std::move(plant_columns)) {
     if (stretches.size() != channels_.size() || spec_.tolerance.size() != channels_.size())
       throw std::invalid_argument("acceptance: one tolerance and one reference per channel");
+    if (!(spec_.hold_s >= 0.0) || std::isinf(spec_.hold_s))
+      throw std::invalid_argument("acceptance: hold_s must be finite and >= 0");
     for (std::size_t c = 0; c < channels_.size(); ++c) {
       State s;
       s.stretches = std::move(stretches[c]);
@@ -123,8 +134,9 @@ class AcceptanceMonitor final : public RowSink {
       s.verdict.unit = channels_[c].angle ? "deg" : channels_[c].unit;
       s.verdict.tolerance = spec_.tolerance[c];
       s.verdict.final_error = kNaN;
-      s.verdict.max_settled_error = std::isfinite(spec_.settle_s) ? 0.0 : kNaN;
+      s.verdict.max_settled_error = kNaN;
       s.verdict.held_from_s = kNaN;
+      s.verdict.judged_from_s = kNaN;
       state_.push_back(std::move(s));
     }
   }
@@ -169,21 +181,25 @@ class AcceptanceMonitor final : public RowSink {
         s.open = true;
         s.judged = true;
         s.held = kNaN;
-        s.deadline = std::max(s.stretches[s.next].begin, t) + spec_.settle_s;
+        s.deadline = deadline(s.stretches[s.next], t);
+        s.verdict.judged_from_s = s.deadline;
       }
       if (std::abs(e) <= s.verdict.tolerance) {
         if (std::isnan(s.held)) s.held = t;
       } else {
         s.held = kNaN;
       }
-      if (std::isfinite(spec_.settle_s) && t >= s.deadline)
-        s.verdict.max_settled_error = std::max(s.verdict.max_settled_error, std::abs(e));
+      if (t >= s.deadline)
+        s.verdict.max_settled_error = std::isnan(s.verdict.max_settled_error)
+                                          ? std::abs(e)
+                                          : std::max(s.verdict.max_settled_error, std::abs(e));
     }
   }
 
   [[nodiscard]] Acceptance result() const {
     Acceptance a;
     a.settle_s = spec_.settle_s;
+    a.hold_s = spec_.hold_s;
     a.finite = finite_;
     for (std::size_t c = 0; c < channels_.size(); ++c) {
       State s = state_[c];
@@ -203,6 +219,7 @@ class AcceptanceMonitor final : public RowSink {
 
  private:
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   struct State {
     std::vector<TimeInterval> stretches;
@@ -213,6 +230,16 @@ class AcceptanceMonitor final : public RowSink {
     double held = kNaN, deadline = 0;
     ChannelAcceptance verdict;
   };
+
+  // Where a stretch's judged window begins, its first sample at t: the earlier of settle_s after
+  // it begins and hold_s before it ends (its end clipped to the run's), never before the sample.
+  // The last stretch of a run of unknown end (+inf) is judged from settle_s on, or at its end.
+  [[nodiscard]] double deadline(const TimeInterval& stretch, double t) const noexcept {
+    const double first = std::max(stretch.begin, t);
+    const double end = std::min(stretch.end, spec_.end_s);
+    const double window = std::isfinite(end) ? std::max(first, end - spec_.hold_s) : kInf;
+    return std::min(first + spec_.settle_s, window);
+  }
 
   [[nodiscard]] double error(std::size_t c, double r, double y) const noexcept {
     return channels_[c].angle ? rad2deg(ssa(r - y)) : r - y;

@@ -174,6 +174,8 @@ class LoopRun final : public Run {
     }
     std::vector<std::string> plant_columns;
     loop.plant().columns(plant_columns);
+    // The last row's time, as the loop computes it (k·Ts): the end of the last stretch.
+    spec.end_s = static_cast<double>(loop.timing().steps) * loop.timing().Ts;
     return {std::move(channels), std::move(stretches), std::move(spec), std::move(plant_columns)};
   }
 
