@@ -2,7 +2,7 @@
 # tool, examples/02_custom_law.cpp), and the afsmc executable.
 find_package(CLI11 REQUIRED)
 find_package(TBB REQUIRED)
-add_library(afsmc_cli STATIC cli.cpp campaign_command.cpp stop_signals.cpp)
+add_library(afsmc_cli STATIC cli.cpp campaign_command.cpp tune_command.cpp stop_signals.cpp)
 add_library(afsmc::cli ALIAS afsmc_cli)
 set_target_properties(afsmc_cli PROPERTIES EXPORT_NAME cli)
 target_include_directories(afsmc_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

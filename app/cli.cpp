@@ -44,6 +44,7 @@
 #include "print_error.hpp"
 #include "process_group.hpp"
 #include "stop_signals.hpp"
+#include "tune_command.hpp"
 
 namespace afsmc::cli {
 
@@ -395,6 +396,13 @@ int run_command_line(int argc, char** argv) {
   run->add_option("scenario", scenario_file, "scenario file (TOML)")->required();
   run->add_option("--out", out_dir, "output directory (default: out/<scenario name>)");
   run->add_option("--set", sets, "override a key: --set depth.k1=0.2 (repeatable)");
+  // --set-file FILE: a TOML overlay (e.g. a tuned.toml of `afsmc tune`), its values applied as
+  // --set arguments before the command line's own.
+  std::vector<fs::path> set_files;
+  const std::string set_file_doc =
+      "apply a TOML overlay's values (e.g. tuned.toml of afsmc tune) as --set arguments, before "
+      "the --set ones (repeatable)";
+  run->add_option("--set-file", set_files, set_file_doc);
   run->add_flag("--no-figures", no_figures, "write the data only");
   bool force = false;
   const std::string force_doc =
@@ -442,6 +450,7 @@ int run_command_line(int argc, char** argv) {
       ->capture_default_str();
   cmp->add_option("--out", out_dir, "output directory (default: out/compare-<scenario name>)");
   cmp->add_option("--set", sets, "override a key for every run (repeatable)");
+  cmp->add_option("--set-file", set_files, set_file_doc);
   cmp->add_flag("--no-figures", no_figures, "write the data only");
   cmp->add_flag("--force", force, force_doc);
 
@@ -467,6 +476,7 @@ int run_command_line(int argc, char** argv) {
                        "choice(v1,v2,...) (repeatable)");
   campaign->add_option("--set", campaign_args.options.sets,
                        "override a key for every run (repeatable)");
+  campaign->add_option("--set-file", set_files, set_file_doc);
   campaign
       ->add_option("--seed", campaign_args.options.seed,
                    "campaign seed S (default: the scenario's simulation.seed); run i flies "
@@ -504,6 +514,7 @@ int run_command_line(int argc, char** argv) {
   sweep->add_option("--threads", sweep_args.threads, "worker threads ≥ 1 (default: the cores)")
       ->check(CLI::Range(1, 4096));
   sweep->add_option("--set", sweep_options.sets, "override a key for every run (repeatable)");
+  sweep->add_option("--set-file", set_files, set_file_doc);
   sweep->add_option("--seed", sweep_options.seed, "campaign seed S, as for campaign")
       ->check(kSeedValidator);
   sweep->add_option("--metric", sweep_args.metric,
@@ -515,6 +526,53 @@ int run_command_line(int argc, char** argv) {
                     "output directory (default: out/sweep-<scenario name>)");
   sweep->add_flag("--no-figures", sweep_no_figures, "write the data only");
   sweep->add_flag("--force", force, force_doc);
+
+  app::TuneCommand tune_args;
+  std::string tune_controller;
+  std::vector<std::string> tune_keys;
+  bool tune_no_figures = false;
+  auto* tune = app.add_subcommand(
+      "tune", "equal-care tuning: minimize a stated cost over training runs, score on others");
+  tune->add_option("scenario", tune_args.options.conditions.scenario_file, "scenario file (TOML)")
+      ->required();
+  tune->add_option("--controller", tune_controller,
+                   "the controller tuned, as for compare (NAME, or one per channel: smc/pid)")
+      ->required();
+  tune->add_option("--tune", tune_keys,
+                   "a key searched and its interval: KEY=LO:HI, or KEY=LO:HI:log to search it in "
+                   "log scale (repeatable)")
+      ->required();
+  tune->add_option("--budget", tune_args.options.budget,
+                   "evaluations of the optimizer, each over the training runs")
+      ->capture_default_str();
+  tune->add_option("--train", tune_args.options.train,
+                   "training conditions: runs 0…N−1 of the campaign of the scenario, --vary and "
+                   "--seed")
+      ->capture_default_str();
+  tune->add_option("--test", tune_args.options.test,
+                   "held-out conditions: the next runs of that campaign, flown by the start and "
+                   "the best values")
+      ->capture_default_str();
+  tune->add_option("--vary", tune_args.options.conditions.vary,
+                   "a model error drawn per condition, as for campaign (repeatable)");
+  tune->add_option("--set", tune_args.options.conditions.sets,
+                   "override a key for every run (repeatable)");
+  tune->add_option("--set-file", set_files, set_file_doc);
+  tune->add_option("--seed", tune_args.options.conditions.seed,
+                   "the conditions' campaign seed S, as for campaign")
+      ->check(kSeedValidator);
+  tune->add_option("--weight", tune_args.options.cost.variation_weight_s,
+                   "w [s] of the cost Σ(IAE + w·actuator variation) per channel")
+      ->capture_default_str();
+  tune->add_option("--penalty", tune_args.options.cost.penalty,
+                   "added to a run's cost when it fails its acceptance (×10 when it diverges)")
+      ->capture_default_str();
+  tune->add_option("--threads", tune_args.threads, "worker threads ≥ 1 (default: the cores)")
+      ->check(CLI::Range(1, 4096));
+  tune->add_option("--out", tune_args.out,
+                   "output directory (default: out/tune-<scenario name>-<controller>)");
+  tune->add_flag("--no-figures", tune_no_figures, "write the data only");
+  tune->add_flag("--force", tune_args.force, force_doc);
 
   // An unknown command gets a suggestion (CLI11 would only say it was not expected).
   if (argc > 1 && argv[1][0] != '-') {
@@ -538,6 +596,21 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
+  }
+
+  // The overlays' values go before the command line's own --set arguments.
+  try {
+    std::vector<std::string> overlay;
+    for (const fs::path& f : set_files)
+      for (std::string& a : io::overlay_assignments(f))
+        overlay.push_back(std::move(a));
+    for (std::vector<std::string>* v : {&sets, &campaign_args.options.sets, &sweep_options.sets,
+                                        &tune_args.options.conditions.sets})
+      v->insert(v->begin(), overlay.begin(), overlay.end());
+  } catch (const io::ScenarioError& e) {
+    return print_error(e, kBadInput);
+  } catch (const std::exception& e) {
+    return print_error(e, kBadInput);
   }
 
   if (campaign->parsed()) {
@@ -569,6 +642,39 @@ int run_command_line(int argc, char** argv) {
       return print_error(e, kBadInput);
     }
     return app::run_sweep_command(sweep_args);
+  }
+
+  if (tune->parsed()) {
+    if (const int refused = refuse_under_launcher("tune")) return refused;
+    try {
+      tune_args.figures = !tune_no_figures;
+      io::CampaignOptions& c = tune_args.options.conditions;
+      const io::ReadScenario base = io::read_scenario_file(c.scenario_file, c.sets);
+      const std::string scenario = display_name(base.scenario, c.scenario_file);
+      std::vector<std::string> channels;
+      {
+        const auto r = io::assemble(base);
+        for (std::size_t ch = 0; ch < r->channel_count(); ++ch)
+          channels.push_back(r->channel(ch).name);
+      }
+      const std::vector<std::string> specs = io::controller_specs(tune_controller);
+      if (specs.size() != 1)
+        throw io::TuneError(fmt::format(
+            "--controller {}: give one controller (compare flies several)", tune_controller));
+      for (std::string& o :
+           io::controller_overrides(file_reader(c.scenario_file), c.sets, specs.front(), channels))
+        c.sets.push_back(std::move(o));
+      for (const std::string& k : tune_keys)
+        tune_args.options.keys.push_back(io::TunedKey::parse(k));
+      tune_args.name = scenario + ", " + specs.front();
+      tune_args.folder_name = io::safe_folder_name(scenario, "scenario") + "-" +
+                              io::safe_folder_name(specs.front(), "controller");
+    } catch (const io::ScenarioError& e) {
+      return print_error(e, kBadInput);
+    } catch (const io::TuneError& e) {
+      return print_error(e, kBadInput);
+    }
+    return app::run_tune_command(tune_args);
   }
 
   try {

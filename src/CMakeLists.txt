@@ -20,6 +20,7 @@ target_link_libraries(afsmc_runs PUBLIC afsmc::sim PRIVATE $<BUILD_INTERFACE:afs
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(TBB REQUIRED)  # campaigns: tbb::parallel_for over runs
+find_package(NLopt REQUIRED)  # afsmc tune: its derivative-free optimizers (docs/decisions.md)
 
 # afsmc_io_floor(NAME SOURCES... PUBLIC_LIBS... ): the library afsmc::NAME from src/NAME/.
 function(afsmc_io_floor name)
@@ -47,7 +48,7 @@ afsmc_io_floor(output SOURCES ${output_sources} PUBLIC afsmc::scenario)
 target_compile_definitions(afsmc_output PRIVATE AFSMC_VERSION="${PROJECT_VERSION}")
 
 file(GLOB study_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cpp)
-afsmc_io_floor(study SOURCES ${study_sources} PUBLIC afsmc::output PRIVATE TBB::tbb)
+afsmc_io_floor(study SOURCES ${study_sources} PUBLIC afsmc::output PRIVATE TBB::tbb NLopt::nlopt)
 
 file(GLOB plot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp
      ${PROJECT_SOURCE_DIR}/plants/*/figures.cpp)

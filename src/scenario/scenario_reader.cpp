@@ -45,12 +45,14 @@ struct TomlInternalError : std::logic_error {
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
 
 #include "afsmc/make_run.hpp"
 #include "afsmc/math/angle.hpp"
 #include "afsmc/text/did_you_mean.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
+#include "key_walker.hpp"
 
 namespace afsmc::io {
 
@@ -296,22 +298,9 @@ bool valid_utf8(std::string_view s) {
 }
 
 //! Collects the names of the top-level tables a declaration visits, and nothing else.
-class TableNames final : public schema::Visitor {
+class TableNames final : public KeyWalker {
  public:
   std::vector<std::string> names;
-  void number(std::string_view, double&, const schema::Key&) override {}
-  void integer(std::string_view, std::int64_t&, std::int64_t, std::int64_t,
-               const schema::Key&) override {}
-  void boolean(std::string_view, bool&, const schema::Key&) override {}
-  void text(std::string_view, std::string&, const schema::Key&) override {}
-  void choice(std::string_view, std::size_t&, std::span<const schema::Choice>,
-              const schema::Key&) override {}
-  void numbers(std::string_view, std::vector<double>&, const schema::Key&) override {}
-  void pairs(std::string_view, std::vector<std::pair<double, double>>&, const schema::Bound&,
-             const schema::Key&) override {}
-  void named_numbers(std::string_view, std::vector<std::pair<std::string, double>>&,
-                     std::span<const std::string_view>, std::string_view,
-                     const schema::Key&) override {}
   void table(std::string_view key, std::string_view, const Body&) override {
     names.emplace_back(key);
   }
@@ -319,7 +308,6 @@ class TableNames final : public schema::Visitor {
     names.emplace_back(key);
   }
   void when(bool, std::string_view, const std::function<void()>& body) override { body(); }
-  void check(bool, std::string_view, std::string_view) override {}
 };
 
 //! The first plant other than `plant` with a top-level table `name`, or nullopt.
@@ -1129,6 +1117,30 @@ ReadScenario read_scenario(std::string_view text, std::string_view source,
 ReadScenario read_scenario_file(const std::filesystem::path& file,
                                 const std::vector<std::string>& overrides) {
   return read_scenario(read_text_file(file.string()), file.string(), overrides);
+}
+
+namespace {
+
+// The leaves of `table` as "dotted.key=VALUE", VALUE a leaf's TOML text.
+void flatten(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = (prefix.empty() ? "" : prefix + ".") + std::string(name.str());
+    if (const toml::table* sub = node.as_table()) {
+      flatten(*sub, key, out);
+      continue;
+    }
+    std::ostringstream text;
+    node.visit([&](const auto& value) { text << value; });
+    out.push_back(key + "=" + text.str());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> overlay_assignments(const std::filesystem::path& file) {
+  std::vector<std::string> out;
+  flatten(parse_file(read_text_file(file.string()), file.string()), "", out);
+  return out;
 }
 
 Scenario load_scenario(const std::filesystem::path& file,

@@ -3,10 +3,20 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "afsmc_io/scenario_file.hpp"
 #include "afsmc_io/text_format.hpp"
+#include "key_walker.hpp"
 
 namespace afsmc::io {
 
@@ -269,6 +279,49 @@ class DocCollector final : public schema::Visitor {
 };
 
 }  // namespace
+
+namespace {
+
+//! Finds the number at one dotted key path among the active keys.
+class NumberFinder final : public KeyWalker {
+ public:
+  explicit NumberFinder(std::string_view key) : key_(key) {}
+  std::optional<double> found;
+
+  void number(std::string_view key, double& value, const schema::Key&) override {
+    if (path(key) == key_) found = value;
+  }
+  void named_numbers(std::string_view key, std::vector<std::pair<std::string, double>>& values,
+                     std::span<const std::string_view>, std::string_view,
+                     const schema::Key&) override {
+    for (const auto& [name, value] : values)
+      if (path(key) + "." + name == key_) found = value;
+  }
+  void table(std::string_view key, std::string_view, const Body& body) override {
+    prefix_.emplace_back(key);
+    body(*this);
+    prefix_.pop_back();
+  }
+
+ private:
+  [[nodiscard]] std::string path(std::string_view key) const {
+    std::string p;
+    for (const std::string& t : prefix_)
+      p += t + ".";
+    return p + std::string(key);
+  }
+  std::string key_;
+  std::vector<std::string> prefix_;
+};
+
+}  // namespace
+
+std::optional<double> number_at(const Scenario& scenario, std::string_view key) {
+  Scenario s = scenario;  // the visitor takes references; nothing is changed
+  NumberFinder finder(key);
+  describe(finder, s);
+  return finder.found;
+}
 
 std::string to_toml(const Scenario& scenario) {
   Scenario s = scenario;  // the visitor takes references; nothing is changed

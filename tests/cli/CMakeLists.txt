@@ -108,6 +108,9 @@ add_test(NAME scripts.remus_study
 # The ablation of docs/results.md runs and tabulates its 24 rows (8 forms × 3 cases).
 add_test(NAME scripts.ablation
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/ablation.sh ${CMAKE_CURRENT_BINARY_DIR}/ablation > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.md) -eq 27 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.csv) -eq 25")
+add_test(NAME cli.tune
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tune.sh $<TARGET_FILE:afsmc> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/tune)
 add_test(NAME cli.sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:afsmc> ${disturbed}
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep)

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -101,6 +102,16 @@ struct ReadScenario {
 //! Reads the file and assembles its run (ScenarioError for anything wrong).
 [[nodiscard]] std::unique_ptr<sim::Run> prepare_run(const std::filesystem::path& file,
                                                     const std::vector<std::string>& overrides = {});
+
+//! The value of the number at dotted key path `key` (e.g. "depth.smc.delta"), a key that is
+//! active in this scenario; nullopt if there is none (unknown, inactive, or not a number).
+[[nodiscard]] std::optional<double> number_at(const Scenario& scenario, std::string_view key);
+
+//! The overrides an overlay file gives (`--set-file FILE`): every value of its TOML tables as
+//! one "dotted.key=VALUE" assignment (VALUE its TOML text), in the file's order, read as --set
+//! arguments are. ScenarioError naming the file, line and column for a file that cannot be read
+//! or is not TOML.
+[[nodiscard]] std::vector<std::string> overlay_assignments(const std::filesystem::path& file);
 
 //! The scenario as TOML, every value explicit (defaults included), floats in shortest
 //! round-trip form: parsing it gives back an identical Scenario.
