@@ -326,6 +326,11 @@ int run_sweep_command(const SweepCommand& command) {
     io::write_file_atomically(staging / "grid.csv", io::sweep_grid_csv(entries));
     const std::string md = io::sweep_envelope_markdown(command.scenario_name, entries);
     io::write_file_atomically(staging / "envelope.md", md);
+    const std::string paired = io::sweep_paired_markdown(command.scenario_name, entries);
+    if (!paired.empty()) {
+      io::write_file_atomically(staging / "paired.csv", io::sweep_paired_csv(entries));
+      io::write_file_atomically(staging / "paired.md", paired);
+    }
     if (command.figures) {
       const std::string title =
           command.scenario_name + (g_interrupted.load() ? " (interrupted)" : "");

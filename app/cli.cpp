@@ -514,6 +514,9 @@ int run_command_line(int argc, char** argv) {
   sweep->add_option("--threads", sweep_args.threads, "worker threads ≥ 1 (default: the cores)")
       ->check(CLI::Range(1, 4096));
   sweep->add_option("--set", sweep_options.sets, "override a key for every run (repeatable)");
+  sweep->add_option("--vary", sweep_options.vary,
+                    "also draw a key per realization, as for campaign: realization r draws the "
+                    "same values in every point and for every controller (repeatable)");
   sweep->add_option("--set-file", set_files, set_file_doc);
   sweep->add_option("--seed", sweep_options.seed, "campaign seed S, as for campaign")
       ->check(kSeedValidator);

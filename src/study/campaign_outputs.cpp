@@ -37,9 +37,10 @@ bool failed(const RunRecord& r) {
 
 std::string summary_json_object(const SampleSummary& s) {
   return fmt::format(
-      R"("count": {}, "missing": {}, "mean": {}, "std": {}, "min": {}, "p5": {}, "p50": {}, "p95": {}, "max": {})",
-      s.count, s.missing, json_number(s.mean), json_number(s.std), json_number(s.min),
-      json_number(s.p5), json_number(s.p50), json_number(s.p95), json_number(s.max));
+      R"("count": {}, "missing": {}, "mean": {}, "mean_ci95": [{}, {}], "std": {}, "min": {}, "p5": {}, "p50": {}, "p95": {}, "max": {})",
+      s.count, s.missing, json_number(s.mean), json_number(s.ci95_lo), json_number(s.ci95_hi),
+      json_number(s.std), json_number(s.min), json_number(s.p5), json_number(s.p50),
+      json_number(s.p95), json_number(s.max));
 }
 
 constexpr const char* kSeedDerivation =
@@ -199,15 +200,19 @@ std::string summary_markdown(const Campaign& campaign, const CampaignResults& re
       "\nMetrics over the finished runs (angles in degrees, the unit in each name; `missing`: "
       "runs without a value, "
       "e.g. never settled; worst: largest, or largest magnitude for signed errors).\n\n"
-      "| metric | unit | n | missing | mean | std | p5 | p50 | p95 | worst | worst run |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| metric | unit | n | missing | mean | 95 % interval of the mean | std | p5 | p50 | p95 | "
+      "worst | worst run |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto& metrics = campaign.metrics();
   for (std::size_t m = 0; m < metrics.size() && m < summary.metrics.size(); ++m) {
     const SampleSummary& s = summary.metrics[m];
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", metrics[m].name,
-                      metrics[m].unit, s.count, s.missing, md_number(s.mean), md_number(s.std),
-                      md_number(s.p5), md_number(s.p50), md_number(s.p95), md_number(s.worst),
-                      s.worst_index >= 0 ? fmt::format("{}", s.worst_index) : "—");
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", metrics[m].name,
+        metrics[m].unit, s.count, s.missing, md_number(s.mean),
+        s.count > 1 ? fmt::format("[{}, {}]", md_number(s.ci95_lo), md_number(s.ci95_hi))
+                    : std::string("—"),
+        md_number(s.std), md_number(s.p5), md_number(s.p50), md_number(s.p95), md_number(s.worst),
+        s.worst_index >= 0 ? fmt::format("{}", s.worst_index) : "—");
   }
   for (std::size_t v = 0; v < summary.pass_rate.size(); ++v) {
     const VaryKey& k = campaign.vary()[v];

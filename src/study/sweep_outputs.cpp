@@ -169,6 +169,140 @@ std::string sweep_grid_csv(const std::vector<SweepEntry>& entries) {
   return out;
 }
 
+namespace {
+
+// Runs [begin, end) of a controller: metric m of each finished run (NaN otherwise), and how many
+// of those passed their acceptance.
+std::vector<double> metric_values(const SweepEntry& e, std::size_t m, std::int64_t begin,
+                                  std::int64_t end) {
+  std::vector<double> v;
+  for (std::int64_t i = begin; i < end; ++i) {
+    const bool in = e.results->range().contains(i) && e.results->outcome(i) == RunOutcome::finished;
+    v.push_back(in ? e.results->at(i).metrics[m] : std::numeric_limits<double>::quiet_NaN());
+  }
+  return v;
+}
+
+std::int64_t passed_where(const SweepEntry& e, const SweepEntry& other, std::int64_t begin,
+                          std::int64_t end) {
+  std::int64_t n = 0;
+  for (std::int64_t i = begin; i < end; ++i) {
+    if (!e.results->range().contains(i) || !other.results->range().contains(i)) continue;
+    if (e.results->outcome(i) != RunOutcome::finished ||
+        other.results->outcome(i) != RunOutcome::finished)
+      continue;
+    if (e.results->at(i).acceptance_passed) ++n;
+  }
+  return n;
+}
+
+struct PairedRow {
+  std::string controller, baseline, metric;
+  std::vector<double> point;  // empty: pooled
+  std::int64_t passed = 0, baseline_passed = 0;
+  PairedSummary summary;
+};
+
+std::vector<PairedRow> paired_rows(const std::vector<SweepEntry>& entries, bool per_point) {
+  std::vector<PairedRow> rows;
+  if (entries.size() < 2) return rows;
+  const SweepEntry& base = entries.front();
+  check_sweep_entry(base);
+  const Campaign& c = *base.campaign;
+  const std::int64_t r = c.options().realizations;
+  const std::int64_t cells = c.runs() / r;
+  for (std::size_t k = 1; k < entries.size(); ++k) {
+    const SweepEntry& e = entries[k];
+    check_sweep_entry(e);
+    const auto add = [&](std::int64_t begin, std::int64_t end, std::vector<double> point) {
+      for (const std::string& name : sweep_metrics(c)) {
+        const std::size_t m = metric_index(c, name);
+        PairedRow row{
+            e.controller,
+            base.controller,
+            name,
+            point,
+            passed_where(e, base, begin, end),
+            passed_where(base, e, begin, end),
+            paired_summary(metric_values(e, m, begin, end), metric_values(base, m, begin, end))};
+        rows.push_back(std::move(row));
+      }
+    };
+    add(0, c.runs(), {});
+    if (!per_point) continue;
+    const std::vector<SweepCell> cell = sweep_cells(c, *base.results);
+    for (std::int64_t j = 0; j < cells && j < static_cast<std::int64_t>(cell.size()); ++j)
+      add(j * r, (j + 1) * r, cell[static_cast<std::size_t>(j)].point);
+  }
+  return rows;
+}
+
+// "12.3 [11.9, 12.8]"
+std::string with_interval(const SampleSummary& s) {
+  return fmt::format("{} [{}, {}]", md_number(s.mean), md_number(s.ci95_lo), md_number(s.ci95_hi));
+}
+
+}  // namespace
+
+std::string sweep_paired_csv(const std::vector<SweepEntry>& entries) {
+  const std::vector<PairedRow> rows = paired_rows(entries, true);
+  if (rows.empty()) return {};
+  const Campaign& c = *entries.front().campaign;
+  std::string out = "scope,controller,baseline";
+  for (std::size_t g = 0; g < c.grid_axes(); ++g)
+    out += "," + c.vary()[g].key;
+  out +=
+      ",metric,pairs,passed,baseline_passed,mean,mean_ci95_lo,mean_ci95_hi,baseline_mean,"
+      "baseline_ci95_lo,baseline_ci95_hi,difference,difference_ci95_lo,difference_ci95_hi,"
+      "wilcoxon_p\n";
+  for (const PairedRow& row : rows) {
+    out += fmt::format("{},{},{}", row.point.empty() ? "pooled" : "point",
+                       csv_field(row.controller), csv_field(row.baseline));
+    for (std::size_t g = 0; g < c.grid_axes(); ++g) {
+      out += ',';
+      if (!row.point.empty()) append_number(out, row.point[g]);
+    }
+    const PairedSummary& p = row.summary;
+    out += fmt::format(",{},{},{},{}", row.metric, p.pairs, row.passed, row.baseline_passed);
+    for (const double v :
+         {p.a.mean, p.a.ci95_lo, p.a.ci95_hi, p.b.mean, p.b.ci95_lo, p.b.ci95_hi, p.difference.mean,
+          p.difference.ci95_lo, p.difference.ci95_hi, p.wilcoxon_p}) {
+      out += ',';
+      append_number(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string sweep_paired_markdown(const std::string& scenario,
+                                  const std::vector<SweepEntry>& entries) {
+  const std::vector<PairedRow> rows = paired_rows(entries, false);
+  if (rows.empty()) return {};
+  std::string md = fmt::format(
+      "# afsmc sweep: {}, paired\n\nEach controller against `{}` on the same realizations (the "
+      "same seeds, current and drawn values), pooled over the grid: per metric the means over "
+      "the pairs of runs both finished with their 95 % intervals (Student's t), the mean "
+      "difference (controller − baseline) with its interval, and the two-sided p of Wilcoxon's "
+      "signed-rank test of the differences. Per grid point: paired.csv.\n",
+      md_cell(scenario), md_cell(entries.front().controller));
+  std::string current;
+  for (const PairedRow& row : rows) {
+    if (row.controller != current) {
+      current = row.controller;
+      md += fmt::format(
+          "\n## {} against {} ({} pairs; within the acceptance: {} and {})\n\n| metric | {} | {} | "
+          "difference | Wilcoxon p |\n|---|---|---|---|---|\n",
+          md_cell(row.controller), md_cell(row.baseline), row.summary.pairs, row.passed,
+          row.baseline_passed, md_cell(row.controller), md_cell(row.baseline));
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", row.metric, with_interval(row.summary.a),
+                      with_interval(row.summary.b), with_interval(row.summary.difference),
+                      md_number(row.summary.wilcoxon_p));
+  }
+  return md;
+}
+
 std::string sweep_envelope_markdown(const std::string& scenario,
                                     const std::vector<SweepEntry>& entries) {
   if (entries.empty()) return {};

@@ -105,6 +105,10 @@ add_test(NAME scripts.benchmark_sweeps
 # The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a header.
 add_test(NAME scripts.remus_study
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
+# The fair trial of docs/results.md runs: two paired tables (smc and integral_smc against afsmc),
+# 4 metrics each, over 30 pairs.
+add_test(NAME scripts.fair_trial
+         COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/fair-trial && rm -rf $d && bash ${PROJECT_SOURCE_DIR}/scripts/fair-trial.sh $d > /dev/null && test $(grep -c '^## .* against afsmc (30 pairs' $d/paired.md) -eq 2 && test $(grep -c '^pooled,' $d/paired.csv) -eq 8")
 # The ablation of docs/results.md runs and tabulates its 24 rows (8 forms × 3 cases).
 add_test(NAME scripts.ablation
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/ablation.sh ${CMAKE_CURRENT_BINARY_DIR}/ablation > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.md) -eq 27 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.csv) -eq 25")

@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
+#include <vector>
 
 #include "afsmc/random.hpp"
 #include "afsmc_io/campaign_seeds.hpp"
+#include "afsmc_io/sample_statistics.hpp"
 
 namespace {
 
@@ -230,6 +233,54 @@ TEST(CampaignSeeds, SeedsAreValidTomlIntegersAndDistinct) {
   EXPECT_NE(afsmc::io::run_seed(2, 0), afsmc::io::run_seed(1, 0));
   // A vary stream is not the run's own seed (the current's generator).
   EXPECT_NE(afsmc::io::vary_seed(1, 0, 0), static_cast<std::uint64_t>(afsmc::io::run_seed(1, 0)));
+}
+
+}  // namespace
+
+namespace {
+
+// Student's t quantiles against the tables (e.g. NIST/SEMATECH e-Handbook, 1.3.6.7.2).
+TEST(Statistics, StudentTQuantilesAreTheTablesOnes) {
+  EXPECT_NEAR(afsmc::io::student_t_975(1), 12.706, 5e-4);
+  EXPECT_NEAR(afsmc::io::student_t_975(10), 2.228, 5e-4);
+  EXPECT_NEAR(afsmc::io::student_t_975(29), 2.045, 5e-4);
+  EXPECT_NEAR(afsmc::io::student_t_975(1000), 1.962, 5e-4);
+}
+
+TEST(Statistics, TheMeansIntervalIsTOfTheStandardError) {
+  const std::vector<double> v{1, 2, 3, 4, 5};
+  const std::vector<std::int64_t> i{0, 1, 2, 3, 4};
+  const auto s = afsmc::io::summarize(v, i, false);
+  const double half = afsmc::io::student_t_975(4) * std::sqrt(2.5) / std::sqrt(5.0);
+  EXPECT_DOUBLE_EQ(s.ci95_lo, 3.0 - half);
+  EXPECT_DOUBLE_EQ(s.ci95_hi, 3.0 + half);
+  const auto one =
+      afsmc::io::summarize(std::vector<double>{7}, std::vector<std::int64_t>{0}, false);
+  EXPECT_TRUE(std::isnan(one.ci95_lo));
+}
+
+// Exact p-values by hand: n = 5 all positive, W⁺ = 15 of 2⁵ patterns: p = 2/32; n = 4 with
+// signs + + + −, ranks 1…4 and the − on rank 1: W⁺ = 9, P(W⁺ ≥ 9) = 2/16 → p = 0.25.
+TEST(Statistics, WilcoxonSignedRankExactAndApproximate) {
+  EXPECT_DOUBLE_EQ(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{1, 2, 3, 4, 5}), 0.0625);
+  EXPECT_DOUBLE_EQ(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{-1, 2, 3, 4}), 0.25);
+  EXPECT_DOUBLE_EQ(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{0, 0, 1, 2, 3, 4, 5}),
+                   0.0625);  // zeros dropped
+  EXPECT_DOUBLE_EQ(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{0, 0}), 1.0);
+  EXPECT_TRUE(std::isnan(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{})));
+  EXPECT_TRUE(std::isnan(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{1, std::nan("")})));
+  // Ties: |±1| twice (mean rank 1.5): W⁺ = 1.5 + 3 = 4.5 of 6; the exact p is 2·P(W⁺ ≥ 4.5)
+  // over the 8 patterns {0, 1.5, 1.5, 3, 3, 4.5, 4.5, 6}: 2 · 3/8.
+  EXPECT_DOUBLE_EQ(afsmc::io::wilcoxon_signed_rank_p(std::vector<double>{1, -1, 2}), 0.75);
+  // Symmetric differences: p = 1; large n: the normal approximation, still symmetric.
+  std::vector<double> sym;
+  for (int k = 1; k <= 100; ++k)
+    sym.push_back(k % 2 == 0 ? k : -k);
+  EXPECT_GT(afsmc::io::wilcoxon_signed_rank_p(sym), 0.5);
+  std::vector<double> shifted;
+  for (int k = 1; k <= 100; ++k)
+    shifted.push_back(k);
+  EXPECT_LT(afsmc::io::wilcoxon_signed_rank_p(shifted), 1e-15);
 }
 
 }  // namespace

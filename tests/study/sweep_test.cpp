@@ -2,6 +2,7 @@
 // common random numbers, and the per-point aggregation of grid.csv and envelope.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -112,6 +113,31 @@ TEST(GridCampaign, CellsAggregateTheirRealizations) {
   const std::string md = afsmc::io::sweep_envelope_markdown("x", {{"afsmc", &c, &results}});
   EXPECT_NE(md.find("Passing points: 0 of 4."), std::string::npos) << md;
   EXPECT_NE(md.find("Passing envelope: `depth.k1` in none."), std::string::npos) << md;
+}
+
+}  // namespace
+
+namespace {
+
+// Two controllers on the same realizations: a controller against itself differs by exactly 0
+// (p = 1); a different one is reported pooled and per point, with the same pairs.
+TEST(GridCampaign, PairedDifferencesOnTheSameRealizations) {
+  CampaignOptions a = grid_options({"vehicle.fin_coefficient_factor=1.5:2:2"}, 3);
+  CampaignOptions b = a;
+  b.sets.emplace_back("depth.k1=0.2");
+  const Campaign ca(a), cb(b);
+  const auto ra = afsmc::io::run_campaign(ca, {0, ca.runs()}, {2});
+  const auto rb = afsmc::io::run_campaign(cb, {0, cb.runs()}, {1});
+  const std::string self = afsmc::io::sweep_paired_csv({{"a", &ca, &ra}, {"a2", &ca, &ra}});
+  EXPECT_NE(self.find("\npooled,a2,a,,depth_iae_m_s,6,0,0,"), std::string::npos) << self;
+  EXPECT_NE(self.find(",0,0,0,1\n"), std::string::npos) << self;  // difference 0 [0, 0], p = 1
+  const std::string csv = afsmc::io::sweep_paired_csv({{"a", &ca, &ra}, {"b", &cb, &rb}});
+  // A header, 4 metrics pooled and 4 per each of the 2 points.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13) << csv;
+  EXPECT_NE(csv.find("\npoint,b,a,1.5,depth_iae_m_s,3,"), std::string::npos) << csv;
+  const std::string md = afsmc::io::sweep_paired_markdown("x", {{"a", &ca, &ra}, {"b", &cb, &rb}});
+  EXPECT_NE(md.find("## b against a (6 pairs"), std::string::npos) << md;
+  EXPECT_TRUE(afsmc::io::sweep_paired_csv({{"a", &ca, &ra}}).empty());  // one controller
 }
 
 }  // namespace

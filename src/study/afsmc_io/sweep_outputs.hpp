@@ -6,6 +6,7 @@
 
 #include "afsmc_io/campaign.hpp"
 #include "afsmc_io/campaign_results.hpp"
+#include "afsmc_io/sample_statistics.hpp"
 
 namespace afsmc::io {
 
@@ -48,6 +49,20 @@ struct SweepCell {
 //! interrupted sweep says so first, and which controllers never flew; points not flown are "—".
 [[nodiscard]] std::string sweep_envelope_markdown(const std::string& scenario,
                                                   const std::vector<SweepEntry>& entries);
+
+//! paired.csv: every controller after the first against the first (its baseline), flown on the
+//! same realizations: per sweep metric, over the pairs of runs both finished, each side's mean
+//! and the mean difference (controller − baseline) with their 95 % intervals and Wilcoxon's
+//! signed-rank p — pooled over the whole grid (scope "pooled", the grid columns empty) and per
+//! grid point (scope "point"). Columns: scope, controller, baseline, the grid keys, metric,
+//! pairs, passed, baseline_passed (of the pairs' realizations, within the acceptance), mean,
+//! mean_ci95_lo, mean_ci95_hi, baseline_mean, baseline_ci95_lo, baseline_ci95_hi, difference,
+//! difference_ci95_lo, difference_ci95_hi, wilcoxon_p. Empty for a single controller.
+[[nodiscard]] std::string sweep_paired_csv(const std::vector<SweepEntry>& entries);
+
+//! paired.md: the pooled rows of paired.csv as one table per controller against the baseline.
+[[nodiscard]] std::string sweep_paired_markdown(const std::string& scenario,
+                                                const std::vector<SweepEntry>& entries);
 
 //! The grid axes of a sweep's campaign: the points of its first grid_axes() keys.
 [[nodiscard]] std::vector<const std::vector<double>*> sweep_axes(const Campaign& campaign);
