@@ -5,10 +5,13 @@
 # ball's release r₀ × the true mass factor; cart–pole: the initial tilt θ₀ × the true mass factor;
 # TORA: the platform's release ξ₀ × the true coupling factor. Writes OUT/PLANT/ (the sweep's
 # grid.csv, envelope.md, figures/ with the pass-rate heat maps) and OUT/sweeps.md, the passing
-# points of each law (default OUT: out/benchmark-sweeps).
+# points of each law (default OUT: out/benchmark-sweeps). With --tuned, both laws fly their
+# presets tuned alike by scripts/benchmark-tuning.sh (scenarios/tuned/PLANT-LAW.toml).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
+tuned=false
+if [ "${1:-}" = "--tuned" ]; then tuned=true; shift; fi
 out="${1:-$here/out/benchmark-sweeps}"
 rm -rf "$out"; mkdir -p "$out"
 sweeps=("ball and beam|ball-beam|ball_beam.r0_m=-0.45:0.45:7|ball_beam.true_mass_factor=0.5:2.5:5"
@@ -16,7 +19,12 @@ sweeps=("ball and beam|ball-beam|ball_beam.r0_m=-0.45:0.45:7|ball_beam.true_mass
         "TORA|tora|tora.xi0_nd=0.5:2.5:5|tora.true_coupling_factor=0.5:2:4")
 for s in "${sweeps[@]}"; do
   IFS='|' read -r _ file first second <<<"$s"
-  "$afsmc" sweep "$here/scenarios/$file.toml" --grid "$first" --grid "$second" \
+  presets=()
+  if $tuned; then
+    presets=(--set-file "$here/scenarios/tuned/$file-afsmc.toml"
+             --set-file "$here/scenarios/tuned/$file-smc.toml")
+  fi
+  "$afsmc" sweep "$here/scenarios/$file.toml" --grid "$first" --grid "$second" "${presets[@]}" \
     --controllers afsmc,smc --out "$out/$file" > /dev/null 2> "$out/$file.log" ||
     { cat "$out/$file.log" >&2; exit 1; }
 done

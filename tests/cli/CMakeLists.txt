@@ -105,6 +105,9 @@ add_test(NAME scripts.benchmark_sweeps
 # The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a header.
 add_test(NAME scripts.remus_study
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
+# The equal-care tuning of docs/plants.md runs: 6 tunings (3 plants × 2 laws), each a summary.
+add_test(NAME scripts.benchmark_tuning
+         COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-tuning && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-tuning.sh $d > /dev/null && test $(grep -c '^| tuned |' $d/tuning.md) -eq 6 && test -s $d/tora-smc/tuned.toml")
 # The fair trial of docs/results.md runs: two paired tables (smc and integral_smc against afsmc),
 # 4 metrics each, over 30 pairs.
 add_test(NAME scripts.fair_trial
@@ -151,4 +154,5 @@ endif()
 # ctest starts tests in decreasing COST (its measured times once a tree has run them): the long
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
 set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation scripts.remus_study
+                     scripts.benchmark_tuning
                      scripts.benchmark_sweeps PROPERTIES COST 20)
