@@ -229,7 +229,10 @@ TuneResult tune(TuneOptions options, const RunControl& control,
         std::vector<double> values(dims);
         for (unsigned i = 0; i < dims; ++i)
           values[i] = c.options->keys[i].at(u[i]);
-        c.result->history.push_back(c.tuner->evaluate(values, c.train));
+        TuneCandidate candidate = c.tuner->evaluate(values, c.train);
+        // An evaluation cut short by a stop is not a cost: it is dropped, the search ends.
+        if (candidate.runs < c.train.size() && c.tuner->stopped()) throw nlopt::forced_stop();
+        c.result->history.push_back(std::move(candidate));
         const TuneCandidate& last = c.result->history.back();
         const TuneCandidate& best = c.result->history[c.result->best];
         if (last.cost < best.cost || std::isnan(best.cost))

@@ -46,4 +46,15 @@ printf '[position.smc]\ndelta = \n' > broken.toml
 expect 2 "broken.toml:2" "$afsmc" run "$scenario" --set-file broken.toml --out bad
 expect 2 "no-such.toml" "$afsmc" run "$scenario" --set-file no-such.toml --out bad
 test ! -e bad && test ! -e .bad.staging || fail "a refused tune or run wrote: $(ls -A)"
-echo "ok: tune wrote its folder, --set-file applied the overlay, bad input refused"
+# SIGINT: the evaluation in flight is dropped, the evaluated ones are published, exit 130.
+"$afsmc" tune "$scenario" --controller smc --tune position.smc.delta=0.5:20:log --budget 100000 \
+  --train 4 --test 2 --no-figures --out int > int.log 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [ -d .int.staging ] && break; sleep 0.1; done
+sleep 1; kill -INT "$pid"; wait "$pid"; s=$?
+test "$s" -eq 130 || fail "interrupted tune exited $s: $(cat int.log)"
+grep -q "(interrupted)" int/summary.md || fail "summary.md does not say interrupted"
+awk -F, 'NR > 1 && $4 != 4 { bad = 1 } END { exit bad }' int/history.csv ||
+  fail "an evaluation cut short was kept: $(cat int/history.csv)"
+test "$(wc -l < int/history.csv)" -ge 2 || fail "no evaluation before the interrupt"
+echo "ok: tune wrote its folder, --set-file applied the overlay, bad input refused, an interrupt published the evaluations"
