@@ -83,6 +83,15 @@ void channel_json(std::string& out, const sim::Run& run, std::size_t c) {
   for (const MetricField& x : spectrum_fields(run.channel(c), run.spectrum(c)))
     j.number(x.name, x.value);
   j.end_object();
+  // What is wrong, in words: the law's own findings, then those of its sliding variable.
+  std::vector<std::string> warnings = run.law(c).warnings;
+  if (const auto d = run.sliding(c))
+    for (std::string& w : sim::sliding_warnings(*d, run.status().t))
+      warnings.push_back(std::move(w));
+  std::string list = "[";
+  for (std::size_t k = 0; k < warnings.size(); ++k)
+    list += (k ? ", " : "") + quoted_string(warnings[k]);
+  j.member("warnings", list + "]");
   out += "\n  }";
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "afsmc/control/afsmc_channel.hpp"
+#include "afsmc/control/afsmc_diagnostics.hpp"
 #include "afsmc/laws/law.hpp"
 #include "afsmc/sim/law_summary.hpp"
 
@@ -118,6 +119,7 @@ class AfsmcLaw {
     kappa_used_ = state_.kappa_hat;
     b_used_ = state_.b_hat;
     const AfsmcOutput out = afsmc::step(params_, state_, in.s, Ts);
+    diagnostics_.update(params_, kappa_used_, state_, out, in.s);
     return {out.u, out.u_unsaturated};
   }
 
@@ -132,6 +134,7 @@ class AfsmcLaw {
     for (int i = 0; i < params_.rules(); ++i)
       s.singletons.push_back(singleton_column(suffix, i));
     s.final_switching_gain = state_.kappa_hat;
+    s.warnings = afsmc_warnings(diagnostics());
   }
   void log(double*& row) const noexcept {
     *row++ = kappa_used_;
@@ -156,6 +159,21 @@ class AfsmcLaw {
     r.end_object();
     r.number("final_kappa", state_.kappa_hat);
     r.numbers("final_b", {state_.b_hat.data(), static_cast<std::size_t>(state_.b_hat.size())});
+    const AfsmcDiagnosticsResult d = diagnostics();
+    r.begin_object("diagnostics");
+    r.number("slope_start", d.slope_start);
+    r.number("slope_end", d.slope_end);
+    r.number("b_distance", d.b_distance);
+    r.number("b_at_bound_fraction", d.b_at_bound_fraction);
+    r.number("kappa_at_max_fraction", d.kappa_at_max_fraction);
+    r.number("kappa_held_fraction", d.kappa_held_fraction);
+    r.number("switching_share", d.switching_share);
+    r.number("jump_fraction", d.jump_fraction);
+    r.end_object();
+  }
+  //! What the run did with the estimates (afsmc_diagnostics.hpp).
+  [[nodiscard]] AfsmcDiagnosticsResult diagnostics() const noexcept {
+    return diagnostics_.result(params_, state_);
   }
 
   [[nodiscard]] const AfsmcParameters& parameters() const noexcept { return params_; }
@@ -184,6 +202,7 @@ class AfsmcLaw {
   AfsmcState state_;
   double kappa_used_;  // κ̂ of the last sample, before it adapted
   RuleVector b_used_;  // B̂ of the last sample, before it adapted
+  AfsmcDiagnostics diagnostics_;
 };
 
 }  // namespace afsmc

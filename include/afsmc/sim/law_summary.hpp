@@ -16,6 +16,9 @@ struct LawSummary {
   std::vector<std::string> singletons;  //!< the columns of b̂_1 … b̂_M (Eq. (54)); empty: none
   //! κ̂ at the end of the run (its state after the last step); NaN: it adapts none.
   double final_switching_gain = std::numeric_limits<double>::quiet_NaN();
+  //! What the law found wrong with its run, in words (e.g. the AFSMC's afsmc_warnings); empty
+  //! for a healthy run or a law that judges nothing.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace afsmc::sim

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "afsmc/parameter_error.hpp"
 
@@ -134,5 +135,27 @@ class SlidingDiagnostics {
   double kappa_last_ = std::numeric_limits<double>::quiet_NaN();
   double tau_last_ = 0.0;
 };
+
+//! What the sliding and Lyapunov figures of a run say is wrong, in words (empty for a healthy
+//! run): the command cut to the limit more than half the time (where the Lyapunov argument of
+//! Eqs. (57)–(58) does not hold), κ̂ still growing (by more than 5 % of its final value over the
+//! last 10 % of a run of `duration` s).
+[[nodiscard]] inline std::vector<std::string> sliding_warnings(const SlidingDiagnosticsResult& d,
+                                                               double duration) {
+  std::vector<std::string> w;
+  const auto percent = [](double f) { return std::to_string(std::lround(100.0 * f)) + " %"; };
+  if (d.saturated_fraction > 0.5)
+    w.push_back("the command was cut to the actuator's limit in " + percent(d.saturated_fraction) +
+                " of the control periods: the Lyapunov argument (Eqs. (57)-(58)) does not hold "
+                "there");
+  if (std::isfinite(d.kappa_growth_rate) && std::isfinite(d.kappa_final) &&
+      d.kappa_growth_rate * 0.1 * duration > 0.05 * std::abs(d.kappa_final) &&
+      d.kappa_growth_rate > 0.0)
+    w.push_back(
+        "κ̂ still growing: by " +
+        percent(d.kappa_growth_rate * 0.1 * duration / std::max(std::abs(d.kappa_final), 1e-300)) +
+        " of its final value over the last 10 % of the run");
+  return w;
+}
 
 }  // namespace afsmc::sim
