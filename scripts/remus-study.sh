@@ -2,7 +2,7 @@
 # scripts/remus-study.sh [OUT]: where the REMUS 100's robust presets hold (docs/results.md, "Where
 # each controller holds"): `afsmc sweep` of the robust AFSMC and its SMC baseline
 # (robust-disturbed.toml) over the fin factor 0.25–4 (16 points) × the mean current 0–1 m/s (5
-# points), 2 realizations per point, with instantaneous fins and a first-order fin lag T = 0.1,
+# points), R realizations per point (AFSMC_STUDY_REALIZATIONS, default 20), with instantaneous fins and a first-order fin lag T = 0.1,
 # 0.3 and 1 s; and the pure laws (paper-disturbed.toml) with instantaneous fins. Writes OUT/NAME/
 # per map (the sweep's grid.csv, envelope.md, figures/) and OUT/study.md: per map and law the points
 # passed in every realization, and over the points both laws pass the mean depth and heading IAE
@@ -12,8 +12,9 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
 out="${1:-$here/out/study}"
 rm -rf "$out"; mkdir -p "$out"
+realizations="${AFSMC_STUDY_REALIZATIONS:-20}"
 grid=(--grid vehicle.fin_coefficient_factor=0.25:4:16 --grid current.mean_mps=0:1:5
-      --set current.initial_mps=0 --set current.max_mps=1.5 --realizations 2
+      --set current.initial_mps=0 --set current.max_mps=1.5 --realizations "$realizations"
       --controllers afsmc,smc)
 maps=("instantaneous|robust|robust-disturbed|0" "lag T = 0.1 s|robust|robust-disturbed|0.1"
       "lag T = 0.3 s|robust|robust-disturbed|0.3" "lag T = 1 s|robust|robust-disturbed|1"

@@ -154,12 +154,6 @@ SlidingFields sliding_fields(const sim::ChannelSpec& channel, const sim::Sliding
             "V_s = ½s², the measurable part of Eq. (57), at the end");
   add_field(f.lyapunov, "v_max_after_reaching", d.v_max_after_reaching, v,
             "largest V_s after reaching the band");
-  add_field(f.lyapunov, "v_increase_fraction", d.v_increase_fraction, "",
-            "fraction of the control periods in which V_s rose");
-  add_field(
-      f.lyapunov, "v_increase_fraction_outside_band", d.v_increase_fraction_outside_band, "",
-      "the same, of the periods that began with |s| > Φ (the reaching condition s·ṡ < 0 should "
-      "hold there)");
   add_field(f.lyapunov, "kappa_final", d.kappa_final * us, u,
             "κ̂ at the end (adaptive laws; else NaN)");
   add_field(f.lyapunov, "kappa_growth_rate", d.kappa_growth_rate * us, u + "/s",

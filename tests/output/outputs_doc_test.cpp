@@ -69,7 +69,7 @@ TEST(OutputsDoc, SlidingTableIsTheProgramsOwn) {
     specs.push_back(run->sliding_spec(c));
   }
   const std::string table = afsmc::io::sliding_fields_markdown(channels, specs);
-  ASSERT_NE(table.find("`lyapunov.v_increase_fraction`"), std::string::npos) << table;
+  ASSERT_NE(table.find("`lyapunov.v_max_after_reaching_rad2_per_s2`"), std::string::npos) << table;
   ASSERT_NE(table.find("`sliding.reaching_time_s`"), std::string::npos) << table;
   expect_generated("sliding-reference", table);
 }

@@ -17,7 +17,7 @@ using afsmc::sim::SlidingSample;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // s = e^(−t): reaches |s| ≤ 0.05 at ln 20 = 2.996 s (the first sample after it: 3.00 s), stays
-// in, V_s never rises; κ̂ = 1 + 2t grows at 2 per second; every command is clipped before 1 s.
+// in; κ̂ = 1 + 2t grows at 2 per second; every command is clipped before 1 s.
 TEST(SlidingDiagnostics, ExponentialReaching) {
   constexpr double dt = 0.01, T = 10.0;
   SlidingDiagnostics d(0.05, T);
@@ -29,8 +29,6 @@ TEST(SlidingDiagnostics, ExponentialReaching) {
   EXPECT_NEAR(r.reaching_time, 3.0, 1e-12);
   EXPECT_GE(r.reaching_time, std::log(20.0));
   EXPECT_EQ(r.fraction_in_band, 1.0);
-  EXPECT_EQ(r.v_increase_fraction, 0.0);
-  EXPECT_EQ(r.v_increase_fraction_outside_band, 0.0);
   EXPECT_NEAR(r.saturated_fraction, 100.0 / 1001.0, 1e-15);
   EXPECT_NEAR(r.kappa_final, 21.0, 1e-12);
   EXPECT_NEAR(r.kappa_growth_rate, 2.0, 1e-9);
@@ -40,7 +38,7 @@ TEST(SlidingDiagnostics, ExponentialReaching) {
 }
 
 // s = 0.1·sin t: inside |s| ≤ 0.05 a third of the time (|sin t| ≤ ½), reached at once; V_s
-// rises half of the periods; a law without κ̂ reports none.
+// peaks at 0.005; a law without κ̂ reports none.
 TEST(SlidingDiagnostics, OscillationAboutTheSurface) {
   constexpr double dt = 1e-3, T = 60.0 * std::numbers::pi;
   SlidingDiagnostics d(0.05, T);
@@ -50,14 +48,13 @@ TEST(SlidingDiagnostics, OscillationAboutTheSurface) {
   const auto r = d.result();
   EXPECT_EQ(r.reaching_time, 0.0);
   EXPECT_NEAR(r.fraction_in_band, 1.0 / 3.0, 1e-3);
-  EXPECT_NEAR(r.v_increase_fraction, 0.5, 1e-3);
   EXPECT_NEAR(r.v_max_after_reaching, 0.005, 1e-9);
   EXPECT_EQ(r.saturated_fraction, 0.0);
   EXPECT_TRUE(std::isnan(r.kappa_final));
   EXPECT_TRUE(std::isnan(r.kappa_growth_rate));
 }
 
-// Never within the band: no reaching time, no fraction in it; growing |s| counts as rising.
+// Never within the band: no reaching time, no fraction in it.
 TEST(SlidingDiagnostics, NeverReached) {
   SlidingDiagnostics d(0.05, 1.0);
   for (int k = 0; k < 100; ++k)
@@ -66,8 +63,6 @@ TEST(SlidingDiagnostics, NeverReached) {
   EXPECT_TRUE(std::isnan(r.reaching_time));
   EXPECT_TRUE(std::isnan(r.fraction_in_band));
   EXPECT_TRUE(std::isnan(r.v_max_after_reaching));
-  EXPECT_EQ(r.v_increase_fraction, 1.0);
-  EXPECT_EQ(r.v_increase_fraction_outside_band, 1.0);
   EXPECT_EQ(r.saturated_fraction, 1.0);
   EXPECT_EQ(r.kappa_growth_rate, 0.0);
 }
@@ -78,7 +73,7 @@ TEST(SlidingDiagnostics, RejectsANonPositiveBandOrDuration) {
   EXPECT_THROW(SlidingDiagnostics(0.05, -1.0), afsmc::ParameterError);
   const auto r = SlidingDiagnostics(0.05, 1.0).result();
   EXPECT_EQ(r.samples, 0.0);
-  EXPECT_TRUE(std::isnan(r.v_increase_fraction));
+  EXPECT_TRUE(std::isnan(r.reaching_time));
 }
 
 }  // namespace

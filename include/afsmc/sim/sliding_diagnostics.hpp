@@ -40,10 +40,8 @@ struct SlidingDiagnosticsResult {
   //! value after reaching (NaN if never reached).
   double v_final = std::numeric_limits<double>::quiet_NaN();
   double v_max_after_reaching = std::numeric_limits<double>::quiet_NaN();
-  //! Fraction of the control periods in which V_s rose: of all of them, and of those that
-  //! started outside the band (where the reaching condition s·ṡ < 0 should hold).
-  double v_increase_fraction = std::numeric_limits<double>::quiet_NaN();
-  double v_increase_fraction_outside_band = std::numeric_limits<double>::quiet_NaN();
+  // (The fractions of the periods in which V_s rose, overall and outside the band, were dropped:
+  // ≈ 0.5 and ≈ 0.4 in healthy and broken runs alike, they told nothing; the warnings do.)
   //! κ̂ at the last sample, and its mean growth rate over the last 10 % of the run [unit of the
   //! actuator, per s]; NaN for laws without κ̂.
   double kappa_final = std::numeric_limits<double>::quiet_NaN();
@@ -68,14 +66,6 @@ class SlidingDiagnostics {
     const double abs_s = std::abs(x.s);
     const bool inside = abs_s <= band_;
     const double v = 0.5 * x.s * x.s;
-    if (samples_ > 0) {
-      const bool rose = v > v_prev_;
-      increases_ += rose ? 1 : 0;
-      if (!inside_prev_) {
-        ++outside_periods_;
-        outside_increases_ += rose ? 1 : 0;
-      }
-    }
     if (inside && std::isnan(reaching_time_)) reaching_time_ = tau;
     if (!std::isnan(reaching_time_)) {
       after_reaching_ += dt;
@@ -91,7 +81,6 @@ class SlidingDiagnostics {
     kappa_last_ = x.kappa;
     tau_last_ = tau;
     v_prev_ = v;
-    inside_prev_ = inside;
     ++samples_;
   }
 
@@ -107,11 +96,6 @@ class SlidingDiagnostics {
     r.saturated_fraction = static_cast<double>(clipped_) / n;
     r.v_final = v_prev_;
     r.v_max_after_reaching = std::isnan(reaching_time_) ? kNaN : v_max_after_;
-    r.v_increase_fraction = samples_ > 1 ? static_cast<double>(increases_) / (n - 1.0) : kNaN;
-    r.v_increase_fraction_outside_band =
-        outside_periods_ > 0
-            ? static_cast<double>(outside_increases_) / static_cast<double>(outside_periods_)
-            : kNaN;
     r.kappa_final = kappa_last_;
     r.kappa_growth_rate = tau_last_ > tau_window_start_ ? (kappa_last_ - kappa_window_start_) /
                                                               (tau_last_ - tau_window_start_)
@@ -127,8 +111,7 @@ class SlidingDiagnostics {
   double reaching_time_ = std::numeric_limits<double>::quiet_NaN();
   double after_reaching_ = 0.0, in_band_ = 0.0;
   double v_prev_ = 0.0, v_max_after_ = 0.0;
-  bool inside_prev_ = false;
-  long long increases_ = 0, outside_periods_ = 0, outside_increases_ = 0, clipped_ = 0;
+  long long clipped_ = 0;
   bool window_started_ = false;
   double kappa_window_start_ = std::numeric_limits<double>::quiet_NaN();
   double tau_window_start_ = std::numeric_limits<double>::quiet_NaN();
