@@ -56,8 +56,10 @@ class AfsmcDiagnostics {
               const AfsmcOutput& out, double s) noexcept {
     if (!out.valid) return;
     ++periods_;
-    // Infinite bounds (no projection) are never reached: no test needed for them.
-    b_at_bound_ += ((after.b_hat.array() <= p.b_min) || (after.b_hat.array() >= p.b_max)).any();
+    // Only a projection has bounds to sit on.
+    if (p.b_min > -std::numeric_limits<double>::infinity() ||
+        p.b_max < std::numeric_limits<double>::infinity())
+      b_at_bound_ += after.b_hat.minCoeff() <= p.b_min || after.b_hat.maxCoeff() >= p.b_max;
     kappa_at_max_ += after.kappa_hat >= p.kappa_max;
     abs_switching_ += std::abs(out.u_switching);
     abs_fuzzy_ += std::abs(out.u_fuzzy);
