@@ -124,7 +124,7 @@ double wilcoxon_signed_rank_p(std::span<const double> differences) {
     }
     return std::min(1.0, 2.0 * std::min(below, above) / all);
   }
-  const double nn = static_cast<double>(n);
+  const auto nn = static_cast<double>(n);
   const double w = 0.5 * static_cast<double>(w2);
   const double mean = nn * (nn + 1) / 4.0;
   const double variance = nn * (nn + 1) * (2 * nn + 1) / 24.0 - tie_term / 48.0;

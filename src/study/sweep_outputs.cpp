@@ -214,7 +214,7 @@ std::vector<PairedRow> paired_rows(const std::vector<SweepEntry>& entries, bool 
   for (std::size_t k = 1; k < entries.size(); ++k) {
     const SweepEntry& e = entries[k];
     check_sweep_entry(e);
-    const auto add = [&](std::int64_t begin, std::int64_t end, std::vector<double> point) {
+    const auto add = [&](std::int64_t begin, std::int64_t end, const std::vector<double>& point) {
       for (const std::string& name : sweep_metrics(c)) {
         const std::size_t m = metric_index(c, name);
         PairedRow row{

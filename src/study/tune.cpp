@@ -61,7 +61,7 @@ class Tuner {
       : options_(std::move(options)), control_(control) {}
 
   // The mean cost of `values` over runs `range` of the conditions.
-  TuneCandidate evaluate(const std::vector<double>& values, RunRange range) const {
+  [[nodiscard]] TuneCandidate evaluate(const std::vector<double>& values, RunRange range) const {
     TuneCandidate c{values, 0.0, range.size(), 0};
     CampaignOptions o = options_.conditions;
     const std::vector<std::string> set = tuned_assignments(options_.keys, values);
@@ -214,10 +214,10 @@ TuneResult tune(TuneOptions options, const RunControl& control,
   optimizer.set_upper_bounds(std::vector<double>(n, 1.0));
   optimizer.set_maxeval(options.budget);
   struct Context {
-    const Tuner* tuner;
-    const TuneOptions* options;
-    TuneResult* result;
-    const std::function<void(const TuneResult&)>* progress;
+    const Tuner* tuner = nullptr;
+    const TuneOptions* options = nullptr;
+    TuneResult* result = nullptr;
+    const std::function<void(const TuneResult&)>* progress = nullptr;
     RunRange train;
   } context{&tuner, &options, &result, &progress, train};
   optimizer.set_min_objective(
@@ -286,13 +286,13 @@ std::string tuned_toml(const TuneOptions& options, const TuneResult& result) {
   out += "# Use: afsmc run SCENARIO --set-file THIS_FILE (also compare, campaign, sweep, tune).\n";
   std::vector<std::pair<std::string, std::vector<std::string>>> tables;
   for (std::size_t i = 0; i < options.keys.size(); ++i) {
-    const auto [table, name] = table_and_name(options.keys[i].key);
-    auto it =
-        std::find_if(tables.begin(), tables.end(), [&](const auto& t) { return t.first == table; });
-    if (it == tables.end()) it = tables.insert(tables.end(), {table, {}});
-    std::string v;
-    append_number(v, best.values[i]);
-    it->second.push_back(name + " = " + v);
+    const std::pair<std::string, std::string> key = table_and_name(options.keys[i].key);
+    auto it = std::find_if(tables.begin(), tables.end(),
+                           [&](const auto& t) { return t.first == key.first; });
+    if (it == tables.end()) it = tables.insert(tables.end(), {key.first, {}});
+    std::string line = key.second + " = ";
+    append_number(line, best.values[i]);
+    it->second.push_back(line);
   }
   for (const auto& [table, lines] : tables) {
     out += table.empty() ? "\n" : fmt::format("\n[{}]\n", table);

@@ -53,7 +53,7 @@ struct Flight {
 };
 
 // 200 s at Ts = 0.01 from s = 0.5; the law sees s plus white noise of `noise` (seeded).
-Flight fly(AfsmcParameters p, Mutant mutant, double noise) {
+Flight fly(const AfsmcParameters& p, Mutant mutant, double noise) {
   p.validate();
   AfsmcState x = afsmc::initial_state(p);
   AfsmcDiagnostics diagnostics;

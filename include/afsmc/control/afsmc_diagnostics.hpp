@@ -112,19 +112,19 @@ class AfsmcDiagnostics {
   std::vector<std::string> w;
   const auto percent = [](double f) { return std::to_string(std::lround(100.0 * f)) + " %"; };
   if (std::isfinite(d.slope_scale) && d.slope_end < d.slope_start - 0.25 * d.slope_scale)
-    w.push_back(
+    w.emplace_back(
         "the adaptation turned the fuzzy map's slope at s = 0 against the control "
         "direction (B̂ adapts the wrong way?)");
   if (d.b_at_bound_fraction > 0.5)
-    w.push_back("B̂ sat on a projection bound " + percent(d.b_at_bound_fraction) + " of the run");
+    w.emplace_back("B̂ sat on a projection bound " + percent(d.b_at_bound_fraction) + " of the run");
   if (d.kappa_at_max_fraction > 0.5)
-    w.push_back("κ̂ sat on its upper bound " + percent(d.kappa_at_max_fraction) + " of the run");
+    w.emplace_back("κ̂ sat on its upper bound " + percent(d.kappa_at_max_fraction) + " of the run");
   if (d.kappa_held_fraction > 0.9)
-    w.push_back("κ̂ did not rise in " + percent(d.kappa_held_fraction) +
-                " of the periods it adapted with s outside the band (κ̂ adapts the wrong way?)");
+    w.emplace_back("κ̂ did not rise in " + percent(d.kappa_held_fraction) +
+                   " of the periods it adapted with s outside the band (κ̂ adapts the wrong way?)");
   if (d.jump_fraction > 0.01)
-    w.push_back("the command jumped by more than half its range in " + percent(d.jump_fraction) +
-                " of the control periods (chattering)");
+    w.emplace_back("the command jumped by more than half its range in " + percent(d.jump_fraction) +
+                   " of the control periods (chattering)");
   return w;
 }
 

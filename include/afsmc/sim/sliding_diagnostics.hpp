@@ -128,9 +128,10 @@ class SlidingDiagnostics {
   std::vector<std::string> w;
   const auto percent = [](double f) { return std::to_string(std::lround(100.0 * f)) + " %"; };
   if (d.saturated_fraction > 0.5)
-    w.push_back("the command was cut to the actuator's limit in " + percent(d.saturated_fraction) +
-                " of the control periods: the Lyapunov argument (Eqs. (57)-(58)) does not hold "
-                "there");
+    w.emplace_back("the command was cut to the actuator's limit in " +
+                   percent(d.saturated_fraction) +
+                   " of the control periods: the Lyapunov argument (Eqs. (57)-(58)) does not hold "
+                   "there");
   if (std::isfinite(d.kappa_growth_rate) && std::isfinite(d.kappa_final) &&
       d.kappa_growth_rate * 0.1 * duration > 0.05 * std::abs(d.kappa_final) &&
       d.kappa_growth_rate > 0.0)
