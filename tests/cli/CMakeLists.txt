@@ -102,17 +102,23 @@ add_test(NAME scripts.benchmarks
 # a header and 2 × 35, 2 × 35, 2 × 20 points), and sweeps.md tabulates them.
 add_test(NAME scripts.benchmark_sweeps
          COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-sweeps && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-sweeps.sh $d > /dev/null && test $(grep -c '^| ' $d/sweeps.md) -eq 4 && test $(wc -l < $d/ball-beam/grid.csv) -eq 71 && test $(wc -l < $d/cart-pole/grid.csv) -eq 71 && test $(wc -l < $d/tora/grid.csv) -eq 41 && test -s $d/cart-pole/afsmc/envelope.csv")
-# The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a
-# header (2 realizations per point here; the docs' table has 20).
-add_test(NAME scripts.remus_study
-         COMMAND bash -c "AFSMC_STUDY_REALIZATIONS=2 bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
-# The equal-care tuning of docs/plants.md runs: 6 tunings (3 plants × 2 laws), each a summary.
-add_test(NAME scripts.benchmark_tuning
-         COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-tuning && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-tuning.sh $d > /dev/null && test $(grep -c '^| tuned |' $d/tuning.md) -eq 6 && test -s $d/tora-smc/tuned.toml")
-# The fair trial of docs/results.md runs: two paired tables (smc and integral_smc against afsmc),
-# 4 metrics each, over 30 pairs.
-add_test(NAME scripts.fair_trial
-         COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/fair-trial && rm -rf $d && bash ${PROJECT_SOURCE_DIR}/scripts/fair-trial.sh $d > /dev/null && test $(grep -c '^## .* against afsmc (30 pairs' $d/paired.md) -eq 2 && test $(grep -c '^pooled,' $d/paired.csv) -eq 8")
+# The studies of the docs fly hundreds to thousands of runs: in the Release build only (under the
+# sanitizers they would take minutes; their code — sweep and its paired statistics, tune,
+# campaign — is under the sanitizers in cli.sweep, cli.tune and the study tests).
+if(NOT AFSMC_SANITIZE)
+  # The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a
+  # header (2 realizations per point here; the docs' table has 20).
+  add_test(NAME scripts.remus_study
+           COMMAND bash -c "AFSMC_STUDY_REALIZATIONS=2 bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
+  # The equal-care tuning of docs/plants.md runs: 6 tunings (3 plants × 2 laws), each a summary.
+  add_test(NAME scripts.benchmark_tuning
+           COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-tuning && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-tuning.sh $d > /dev/null && test $(grep -c '^| tuned |' $d/tuning.md) -eq 6 && test -s $d/tora-smc/tuned.toml")
+  set_tests_properties(scripts.remus_study scripts.benchmark_tuning PROPERTIES COST 20)
+  # The fair trial of docs/results.md runs: two paired tables (smc and integral_smc against afsmc),
+  # 4 metrics each, over 30 pairs.
+  add_test(NAME scripts.fair_trial
+           COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/fair-trial && rm -rf $d && bash ${PROJECT_SOURCE_DIR}/scripts/fair-trial.sh $d > /dev/null && test $(grep -c '^## .* against afsmc (30 pairs' $d/paired.md) -eq 2 && test $(grep -c '^pooled,' $d/paired.csv) -eq 8")
+endif()
 # The ablation of docs/results.md runs and tabulates its 24 rows (8 forms × 3 cases).
 add_test(NAME scripts.ablation
          COMMAND bash -c "bash ${PROJECT_SOURCE_DIR}/scripts/ablation.sh ${CMAKE_CURRENT_BINARY_DIR}/ablation > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.md) -eq 27 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/ablation/ablation.csv) -eq 25")
@@ -154,6 +160,5 @@ endif()
 
 # ctest starts tests in decreasing COST (its measured times once a tree has run them): the long
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
-set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation scripts.remus_study
-                     scripts.benchmark_tuning
+set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
                      scripts.benchmark_sweeps PROPERTIES COST 20)

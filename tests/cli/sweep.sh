@@ -10,7 +10,7 @@ args=(sweep "$scenario" --grid vehicle.fin_coefficient_factor=0.5:2:3 --grid cur
       --controllers afsmc,smc --realizations 2 --no-figures)
 "$afsmc" "${args[@]}" --threads 1 --out "$work/t1" > "$work/t1.stdout"
 "$afsmc" "${args[@]}" --threads 2 --out "$work/t2" > /dev/null
-for f in grid.csv envelope.md afsmc/runs.csv smc/runs.csv; do cmp "$work/t1/$f" "$work/t2/$f"; done
+for f in grid.csv envelope.md paired.csv paired.md afsmc/runs.csv smc/runs.csv; do cmp "$work/t1/$f" "$work/t2/$f"; done
 # 2 controllers × 3 × 2 points × 2 realizations
 test "$(wc -l < "$work/t1/grid.csv")" -eq $((1 + 2 * 6))
 test "$(wc -l < "$work/t1/afsmc/runs.csv")" -eq $((1 + 12))
