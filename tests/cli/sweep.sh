@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# sweep.sh AFSMC SCENARIO WORKDIR: `afsmc sweep` writes the same grid.csv, envelope.md and
+# sweep.sh AFSMC SCENARIO WORKDIR: `afsmc sweep` writes the same grid.csv, envelope.md, paired.csv/md and
 # per-controller runs.csv on 1 and 2 threads; every controller flies the same seeds on the same
 # points; a malformed --grid is refused before anything is written.
 set -euo pipefail

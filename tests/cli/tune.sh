@@ -50,8 +50,9 @@ test ! -e bad && test ! -e .bad.staging || fail "a refused tune or run wrote: $(
 "$afsmc" tune "$scenario" --controller smc --tune position.smc.delta=0.5:20:log --budget 100000 \
   --train 4 --test 2 --no-figures --out int > int.log 2>&1 &
 pid=$!
-for _ in $(seq 1 100); do [ -d .int.staging ] && break; sleep 0.1; done
-sleep 1; kill -INT "$pid"; wait "$pid"; s=$?
+# Once its progress line shows evaluations (after 1 s; later in a slow build), the interrupt.
+for _ in $(seq 1 1200); do grep -q "evaluations, lowest cost" int.log && break; sleep 0.1; done
+kill -INT "$pid"; wait "$pid"; s=$?
 test "$s" -eq 130 || fail "interrupted tune exited $s: $(cat int.log)"
 grep -q "(interrupted)" int/summary.md || fail "summary.md does not say interrupted"
 awk -F, 'NR > 1 && $4 != 4 { bad = 1 } END { exit bad }' int/history.csv ||
