@@ -8,8 +8,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
-out="${1:-$here/out/ablation}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/ablation}"
 both() { for c in depth heading; do printf -- '--set %s.afsmc.%s ' "$c" "$1"; done; }
 bl="$(both boundary_layer=0.05)"
 fr="$(both freeze_on_saturation=true)"
@@ -89,3 +89,4 @@ for c in cases:
 open(f"{out}/ablation.md", "w").write("\n".join(md))
 print("\n".join(md))
 PY
+study_publish

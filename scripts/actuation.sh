@@ -9,8 +9,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
-out="${1:-$here/out/actuation}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/actuation}"
 actuators=("instantaneous|"
            "rate ≤ 333.3 °/s|--set vehicle.fin_rate_limit_deg_s=333.3"
            "lag T = 1 s|--set vehicle.fin_time_constant_s=1.0")
@@ -65,3 +65,4 @@ with open(f"{out}/actuation.md", "w") as f:
                 + " / ".join(g(v) for v in r[11:15]) + " |\n")
 print(open(f"{out}/actuation.md").read(), end="")
 PY
+study_publish

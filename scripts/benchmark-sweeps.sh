@@ -12,8 +12,8 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
 tuned=false
 if [ "${1:-}" = "--tuned" ]; then tuned=true; shift; fi
-out="${1:-$here/out/benchmark-sweeps}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/benchmark-sweeps}"
 sweeps=("ball and beam|ball-beam|ball_beam.r0_m=-0.45:0.45:7|ball_beam.true_mass_factor=0.5:2.5:5"
         "cart–pole|cart-pole|cart_pole.theta0_deg=0:30:7|cart_pole.true_mass_factor=0.5:2.5:5"
         "TORA|tora|tora.xi0_nd=0.5:2.5:5|tora.true_coupling_factor=0.5:2:4")
@@ -49,3 +49,4 @@ text = "\n".join(lines) + "\n\nPer plant: PLANT/envelope.md (the pass-rate table
 open(f"{out}/sweeps.md", "w").write(text)
 print(text, end="")
 PY
+study_publish

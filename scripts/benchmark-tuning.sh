@@ -13,8 +13,8 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
 ship=false
 if [ "${1:-}" = "--ship" ]; then ship=true; shift; fi
-out="${1:-$here/out/benchmark-tuning}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/benchmark-tuning}"
 # plant file | channel table | the conditions' --vary arguments
 plants=("ball-beam|position|ball_beam.r0_m=uniform(-0.45,0.45)|ball_beam.true_mass_factor=uniform(0.5,2.5)"
         "cart-pole|cart|cart_pole.theta0_deg=uniform(0,30)|cart_pole.true_mass_factor=uniform(0.5,2.5)"
@@ -38,3 +38,4 @@ for p in "${plants[@]}"; do
   done
 done
 cat "$out/tuning.md"
+study_publish

@@ -8,8 +8,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
-out="${1:-$here/out/benchmarks}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/benchmarks}"
 plants=("ball and beam|ball-beam|position" "cart–pole|cart-pole|cart" "TORA|tora|platform")
 cases=("nominal|" "model error|-model-error")
 laws=("robust AFSMC|afsmc|" "pure AFSMC|afsmc|pure" "SMC|smc|")
@@ -78,3 +78,4 @@ with open(f"{out}/benchmarks.md", "w") as f:
             " (unit·s); the actuator in " + ", ".join(sorted({r[13] for r in rows})) + ".\n")
 print(open(f"{out}/benchmarks.md").read(), end="")
 PY
+study_publish

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # scripts/output-identity.sh AFSMC OUT: flies a fixed set of commands with the afsmc executable
-# AFSMC into OUT (which must not exist) and writes OUT/digests.txt: the SHA-256 of every file
+# AFSMC into OUT (a new folder, or one a study script wrote) and writes OUT/digests.txt: the SHA-256 of every file
 # written (the figures' gnuplot scripts included, their images not: gnuplot is kept off PATH),
 # by path. Two builds that give the same digests.txt wrote the same bytes.
 #   scripts/output-identity.sh build/bin/afsmc /tmp/before
@@ -15,16 +15,15 @@ set -euo pipefail
 [ $# -eq 2 ] || { echo "usage: $0 AFSMC OUT" >&2; exit 2; }
 afsmc="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 here="$(cd "$(dirname "$0")/.." && pwd)"
-out="$2"
-[ -e "$out" ] && { echo "$0: $out exists; name a new folder" >&2; exit 2; }
+source "$here/scripts/lib/study-folder.sh"
+study_folder "$2"
 mkdir -p "$out/files"
-out="$(cd "$out" && pwd)"
 cd "$out/files"
 
 # gnuplot off PATH: the figure scripts are written, no image is drawn (afsmc then exits 1).
 nogp="$out/nogp"
 mkdir -p "$nogp"
-a() { PATH="$nogp" "$afsmc" "$@" > /dev/null 2>&1 || [ $? -le 3 ]; }
+a() { PATH="$nogp" "$afsmc" "$@" > /dev/null 2>&1 || [ $? -le 4 ]; }
 
 mapfile -t plants < <("$afsmc" schema --list-plants 2>/dev/null ||
   printf '%s\n' remus100 ball_beam cart_pole tora)
@@ -62,4 +61,6 @@ find . -type f ! -name '*.png' ! -name '*.svg' -print0 | sort -z |
     *) sha256sum "$f" ;;
     esac
   done > "$out/digests.txt"
+cd "$here"
+study_publish
 echo "$(wc -l < "$out/digests.txt") files: $out/digests.txt"

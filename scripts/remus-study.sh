@@ -10,8 +10,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
-out="${1:-$here/out/study}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/study}"
 realizations="${AFSMC_STUDY_REALIZATIONS:-20}"
 grid=(--grid vehicle.fin_coefficient_factor=0.25:4:16 --grid current.mean_mps=0:1:5
       --set current.initial_mps=0 --set current.max_mps=1.5 --realizations "$realizations"
@@ -53,3 +53,4 @@ text = "\n".join(lines) + "\n\nMeans over the points both laws pass in every rea
 open(f"{out}/study.md", "w").write(text)
 print(text, end="")
 PY
+study_publish

@@ -6,8 +6,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
-out="${1:-$here/out/soak}"
-mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/soak}"
 noise=(--set simulation.duration_s=86400 --set simulation.log_period_s=10 --set sensors.z_m=0.02
        --set sensors.theta_deg=0.1 --set sensors.q_deg_s=0.2 --set sensors.psi_deg=0.1
        --set sensors.r_deg_s=0.2)
@@ -56,4 +56,5 @@ do for [ch in "pitch yaw"] {
 }
 unset multiplot
 GP
+study_publish
 echo "wrote $here/docs/figures/soak-24h.png (runs in $out)"

@@ -12,8 +12,8 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
 ship=false
 if [ "${1:-}" = "--ship" ]; then ship=true; shift; fi
-out="${1:-$here/out/tune}"
-rm -rf "$out"; mkdir -p "$out"
+source "$here/scripts/lib/study-folder.sh"
+study_folder "${1:-$here/out/tune}"
 conditions=(--vary "vehicle.fin_coefficient_factor=uniform(1,3)" --vary "current.mean_mps=uniform(0,0.6)"
             --train 10 --test 20 --budget 300 --seed 2026)
 declare -A keys=(
@@ -36,3 +36,4 @@ for c in smc afsmc integral_smc; do
   fi
 done
 cat "$out/tuning.md"
+study_publish

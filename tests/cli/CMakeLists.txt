@@ -35,10 +35,12 @@ add_test(NAME cli.acceptance_failed_exit_4
          COMMAND ${expect} 4 "heading NOT held from 150\\.0 s\\); outputs in .*servo_lag/smc" $<TARGET_FILE:afsmc> compare
                  ${PROJECT_SOURCE_DIR}/scenarios/servo-lag.toml --controllers afsmc,smc --no-figures
                  --force --out ${CMAKE_CURRENT_BINARY_DIR}/servo_lag)
+# The old rule (hold_s = 0: within tolerance at the last sample) passes the SMC's cycle there.
 add_test(NAME cli.acceptance_old_rule_passes_the_limit_cycle
-         COMMAND ${expect} 0 "acceptance passed" $<TARGET_FILE:afsmc> run
-                 ${PROJECT_SOURCE_DIR}/scenarios/servo-lag.toml --no-figures --force
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/servo_lag_old_rule --set acceptance.hold_s=0)
+         COMMAND ${expect} 0 "acceptance passed \\(depth held from [0-9.]+ s, heading held from 19[0-9.]+ s\\)"
+                 $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/servo-lag.toml --no-figures --force
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/servo_lag_old_rule --set acceptance.hold_s=0
+                 --set depth.controller=smc --set heading.controller=smc)
 # A non-finite value is never data: s_pitch = -inf from the first sample ends the run (exit 3)
 # before any row is written.
 add_test(NAME cli.non_finite_is_divergence
@@ -145,6 +147,11 @@ add_test(NAME cli.nothing_lost
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/nothing_lost)
 set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
+# The study scripts' OUT folders: foreign ones refused, their own replaced whole, nothing left by
+# a failed or interrupted study (scripts/lib/study-folder.sh).
+add_test(NAME cli.study_folder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_folder.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/study_folder)
 # docs/outputs.md lists every column and key the commands write.
 add_test(NAME cli.outputs_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_documented.sh $<TARGET_FILE:afsmc>
