@@ -331,7 +331,8 @@ int run_sweep_command(const SweepCommand& command) {
       io::write_file_atomically(staging / "paired.csv", io::sweep_paired_csv(entries));
       io::write_file_atomically(staging / "paired.md", paired);
     }
-    if (command.figures) {
+    const bool grid = campaigns.front()->grid_axes() > 0;
+    if (command.figures && grid) {
       const std::string title =
           command.scenario_name + (g_interrupted.load() ? " (interrupted)" : "");
       const io::FigureReport f = io::render_figure_scripts(
@@ -341,6 +342,7 @@ int run_sweep_command(const SweepCommand& command) {
     }
     folder->publish();
     std::fputs(md.c_str(), stdout);
+    if (!grid && !paired.empty()) std::fputs(("\n" + paired).c_str(), stdout);
     std::printf(
         "sweep %s: %zu controller%s × %lld runs in %.2f s on %d thread%s%s; outputs in %s\n",
         command.scenario_name.c_str(), campaigns.size(), campaigns.size() == 1 ? "" : "s",

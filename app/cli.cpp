@@ -2,12 +2,13 @@
 //   afsmc run SCENARIO.toml [--out DIR] [--set K=V]... [--no-figures]
 //   afsmc check SCENARIO.toml [--set K=V]...
 //   afsmc compare SCENARIO.toml --controllers afsmc,smc,... [--out DIR] [--set K=V]...
+//                 [--realizations N [--seed S] [--threads T]]
 //   afsmc schema [--format md|toml]
 //   afsmc trim [SCENARIO.toml] [--set K=V]...
 //   afsmc paper [--out DIR] [--no-figures]
 //   afsmc campaign SCENARIO.toml --runs N [--threads T] [--vary K=DIST]... [--set K=V]...
 //                  [--seed S] [--out DIR] [--keep-runs] [--no-figures]   (also under mpirun)
-//   afsmc sweep SCENARIO.toml --grid K=a:b:n [--grid …] [--controllers …] [--out DIR]
+//   afsmc sweep SCENARIO.toml [--grid K=a:b:n]... [--controllers …] [--out DIR]
 // Every command that writes a folder takes --force (docs/outputs.md, "Output folders").
 // Exit status: kExitStatusHelp below, the one list (also in docs/outputs.md).
 #include "afsmc_cli/cli.hpp"
@@ -60,8 +61,8 @@ constexpr int kOk = 0, kFailure = 1, kBadInput = 2, kDiverged = 3, kAcceptanceFa
 // The exit statuses, as `afsmc --help` prints them (docs/outputs.md has the same list).
 constexpr const char* kExitStatusHelp =
     "Exit status:\n"
-    "  0    done: every run passed its acceptance (campaign, sweep: the runs were flown;\n"
-    "       their verdicts are data, counted in the summary)\n"
+    "  0    done: every run passed its acceptance (campaign, sweep, compare --realizations:\n"
+    "       the runs were flown; their verdicts are data, counted in the summary)\n"
     "  1    an error that is not the input's (e.g. a folder not writable, a full disk), or\n"
     "       figures gnuplot could not draw (the data is published; the message names them)\n"
     "  2    bad input, nothing written: the message names the file, line, column and key; also\n"
@@ -453,6 +454,20 @@ int run_command_line(int argc, char** argv) {
   cmp->add_option("--set-file", set_files, set_file_doc);
   cmp->add_flag("--no-figures", no_figures, "write the data only");
   cmp->add_flag("--force", force, force_doc);
+  // --realizations N ≥ 2: the statistics of a sweep without a grid instead of one flight.
+  io::CampaignOptions compare_realizations;
+  int compare_threads = 0;
+  cmp->add_option("--realizations", compare_realizations.realizations,
+                  "N ≥ 1: with N ≥ 2, fly every controller on the same N realizations (runs "
+                  "0…N−1 of the campaign of the scenario, as for sweep; no trajectories) and "
+                  "write means with 95 % intervals and the paired differences (paired.md)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
+  cmp->add_option("--seed", compare_realizations.seed,
+                  "with --realizations: the campaign seed S, as for campaign")
+      ->check(kSeedValidator);
+  cmp->add_option("--threads", compare_threads,
+                  "with --realizations: worker threads ≥ 1 (default: the cores)")
+      ->check(CLI::Range(1, 4096));
 
   auto* paper =
       app.add_subcommand("paper", "reproduce the paper's Section 5 (figures and summary)");
@@ -497,11 +512,9 @@ int run_command_line(int argc, char** argv) {
   auto* sweep = app.add_subcommand(
       "sweep", "robustness map: every controller on the same grid of values, in parallel");
   sweep->add_option("scenario", sweep_options.scenario_file, "scenario file (TOML)")->required();
-  sweep
-      ->add_option("--grid", sweep_options.grid,
-                   "a grid axis KEY=a:b:n: n values from a to b (repeatable; the first varies "
-                   "slowest)")
-      ->required();
+  sweep->add_option("--grid", sweep_options.grid,
+                    "a grid axis KEY=a:b:n: n values from a to b (repeatable; the first varies "
+                    "slowest); none: one point, the scenario as written");
   sweep
       ->add_option("--controllers", sweep_controllers,
                    "comma-separated controllers, as for compare")
@@ -620,31 +633,66 @@ int run_command_line(int argc, char** argv) {
     campaign_args.figures = !campaign_no_figures;
     return app::run_campaign_command(campaign_args);
   }
+  // A sweep's campaigns, one per controller (the same grid, realizations, --set and seed; each
+  // with its channels' controller overrides); without a grid, R runs of the scenario as written.
+  const auto sweep_campaigns = [&](const io::CampaignOptions& options,
+                                   const std::string& controller_list, app::SweepCommand& into) {
+    const io::ReadScenario base = io::read_scenario_file(options.scenario_file, options.sets);
+    into.scenario_name = display_name(base.scenario, options.scenario_file);
+    std::vector<std::string> channels;
+    {
+      const auto r = io::assemble(base);
+      for (std::size_t c = 0; c < r->channel_count(); ++c)
+        channels.push_back(r->channel(c).name);
+    }
+    for (const std::string& spec : io::controller_specs(controller_list)) {
+      io::CampaignOptions o = options;
+      if (o.grid.empty()) o.runs = o.realizations;
+      for (std::string& override_ : io::controller_overrides(file_reader(options.scenario_file),
+                                                             options.sets, spec, channels))
+        o.sets.push_back(std::move(override_));
+      into.controllers.emplace_back(spec, std::move(o));
+    }
+  };
   if (sweep->parsed()) {
     if (const int refused = refuse_under_launcher("sweep")) return refused;
     try {
       sweep_args.figures = !sweep_no_figures;
       sweep_args.force = force;
-      const io::ReadScenario base =
-          io::read_scenario_file(sweep_options.scenario_file, sweep_options.sets);
-      sweep_args.scenario_name = display_name(base.scenario, sweep_options.scenario_file);
-      std::vector<std::string> channels;
-      {
-        const auto r = io::assemble(base);
-        for (std::size_t c = 0; c < r->channel_count(); ++c)
-          channels.push_back(r->channel(c).name);
-      }
-      for (const std::string& spec : io::controller_specs(sweep_controllers)) {
-        io::CampaignOptions o = sweep_options;
-        for (std::string& override_ : io::controller_overrides(
-                 file_reader(sweep_options.scenario_file), sweep_options.sets, spec, channels))
-          o.sets.push_back(std::move(override_));
-        sweep_args.controllers.emplace_back(spec, std::move(o));
-      }
+      sweep_campaigns(sweep_options, sweep_controllers, sweep_args);
     } catch (const io::ScenarioError& e) {
       return print_error(e, kBadInput);
     }
     return app::run_sweep_command(sweep_args);
+  }
+  if (cmp->parsed() && compare_realizations.realizations <= 1)
+    for (const char* option : {"--seed", "--threads"})
+      if (cmp->count(option) > 0) {
+        std::fprintf(stderr,
+                     "error: %s: only with --realizations N ≥ 2 (one flight flies the "
+                     "scenario's own seed, on one thread per controller)\n",
+                     option);
+        return kBadInput;
+      }
+  if (cmp->parsed() && compare_realizations.realizations > 1) {
+    if (const int refused = refuse_under_launcher("compare")) return refused;
+    app::SweepCommand realizations;
+    try {
+      compare_realizations.scenario_file = scenario_file;
+      compare_realizations.sets = sets;
+      realizations.figures = !no_figures;
+      realizations.force = force;
+      realizations.threads = compare_threads;
+      realizations.out =
+          out_dir.empty()
+              ? fs::path("out") /
+                    ("compare-" + io::safe_folder_name(scenario_file.stem().string(), "scenario"))
+              : out_dir;
+      sweep_campaigns(compare_realizations, controllers, realizations);
+    } catch (const io::ScenarioError& e) {
+      return print_error(e, kBadInput);
+    }
+    return app::run_sweep_command(realizations);
   }
 
   if (tune->parsed()) {

@@ -22,14 +22,25 @@ pure=$!
   --set vehicle.fin_coefficient_factor=2.0 "${noise[@]}" "${old[@]}" > /dev/null 2> "$out/boundary.log" || [ $? -eq 4 ]   # 4: flown, acceptance failed
 wait "$pure" || [ $? -eq 4 ]
 "$afsmc" run "$here/scenarios/robust-disturbed.toml" --no-figures --out "$out/robust" "${noise[@]}" > /dev/null 2> "$out/robust.log" || [ $? -eq 4 ]
+# ‖B̂ − B̂(0)‖ per channel, B̂(0) being each run's own first logged singletons (the pure law flies
+# the paper's map, the robust preset B̂(0) = 0): OUT/NAME/estimates.csv, t in hours.
+for v in pure boundary robust; do
+  /usr/bin/python3 - "$out/$v/trajectory.csv" > "$out/$v/estimates.csv" <<'PY'
+import csv, math, sys
+rows = csv.DictReader(open(sys.argv[1]))
+b0 = None
+print("t_h,kappa_pitch,kappa_yaw,b_distance_pitch,b_distance_yaw")
+for r in rows:
+    b = {c: [float(r[f"b_{c}_{i}"]) for i in range(6)] for c in ("pitch", "yaw")}
+    b0 = b0 or b
+    d = [math.dist(b[c], b0[c]) for c in ("pitch", "yaw")]
+    print(f"{float(r['t']) / 3600!r},{r['kappa_pitch']},{r['kappa_yaw']},{d[0]!r},{d[1]!r}")
+PY
+done
 gnuplot <<GP
 set terminal pngcairo size 1000,640 font "DejaVu Sans,11"
 set output "$here/docs/figures/soak-24h.png"
 set datafile separator ","
-# ‖B̂ − B̂(0)‖ with B̂(0) = [-0.5, -0.25, -0.05, 0.05, 0.25, 0.5] (both scenarios, Section 5.1)
-b(c, i) = column("b_".c."_".i)
-dist(c) = sqrt((b(c,0) + 0.5)**2 + (b(c,1) + 0.25)**2 + (b(c,2) + 0.05)**2 + \\
-               (b(c,3) - 0.05)**2 + (b(c,4) - 0.25)**2 + (b(c,5) - 0.5)**2)
 set multiplot layout 2,2 title "24 h of noisy sensors on paper-disturbed (fins ×2, current): the adaptive estimates"
 set grid lc rgb "#dddddd"
 set xrange [0:24]
@@ -41,18 +52,21 @@ set yrange [1e-2:1e7]
 set ylabel "κ̂ [rad]"
 do for [ch in "pitch yaw"] {
   set title sprintf("switching gain κ̂, %s channel", ch)
-  plot "$out/pure/trajectory.csv" using (\$1/3600):(column("kappa_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
-       "$out/boundary/trajectory.csv" using (\$1/3600):(column("kappa_".ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
-       "$out/robust/trajectory.csv" using (\$1/3600):(column("kappa_".ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
+  plot "$out/pure/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
+       "$out/boundary/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
+       "$out/robust/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
 }
 set yrange [1e-3:1e7]
+# M0: where the switching σ begins to pull B̂ back towards B̂(0) (robust preset)
+set arrow 1 from 0,0.3 to 24,0.3 nohead dt 3 lw 1.5 lc rgb "#555555" back
+set label 1 "M_0 = 0.3 rad" at 23.5,0.9 right tc rgb "#555555"
 set xlabel "time t [h]"
 set ylabel "‖B̂ − B̂(0)‖ [rad]"
 do for [ch in "pitch yaw"] {
   set title sprintf("singletons B̂, %s channel", ch)
-  plot "$out/pure/trajectory.csv" using (\$1/3600):(dist(ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
-       "$out/boundary/trajectory.csv" using (\$1/3600):(dist(ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
-       "$out/robust/trajectory.csv" using (\$1/3600):(dist(ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
+  plot "$out/pure/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
+       "$out/boundary/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
+       "$out/robust/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
 }
 unset multiplot
 GP

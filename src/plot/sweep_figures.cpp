@@ -71,6 +71,7 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
   if (entries.empty()) return scripts;
   check_sweep_entry(entries.front());
   const Campaign& first = *entries.front().campaign;
+  if (first.grid_axes() == 0) return scripts;  // one point: nothing to map
   const std::vector<std::string> names = sweep_metrics(first);
   const auto it = std::find(names.begin(), names.end(), metric);
   if (it == names.end()) throw std::invalid_argument("sweep: no sweep metric " + metric);

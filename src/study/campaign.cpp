@@ -63,6 +63,13 @@ Campaign::Campaign(CampaignOptions options) : options_(std::move(options)) {
     }
     grid_axes_ = vary_.size();
     options_.runs = runs;
+  } else if (options_.realizations < 1 ||
+             (options_.realizations != 1 && options_.realizations != options_.runs)) {
+    // Without a grid (a sweep of one point, compare --realizations) the runs are the
+    // realizations of the scenario as written.
+    throw CampaignError(fmt::format(
+        "--realizations: must be ≥ 1 and, without --grid, the number of runs; got {} for {} runs",
+        options_.realizations, options_.runs));
   }
   if (options_.runs <= 0)
     throw CampaignError(fmt::format("--runs: must be ≥ 1, got {}", options_.runs));

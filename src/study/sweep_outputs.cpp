@@ -77,8 +77,8 @@ std::int64_t flown_runs(const SweepEntry& e) {
 }
 
 void check_sweep_entry(const SweepEntry& e) {
-  if (e.campaign == nullptr || e.results == nullptr || e.campaign->grid_axes() == 0)
-    throw std::invalid_argument("sweep: an entry without a grid campaign");
+  if (e.campaign == nullptr || e.results == nullptr)
+    throw std::invalid_argument("sweep: an entry without its campaign");
 }
 
 const CampaignMetric& sweep_metric(const Campaign& campaign, const std::string& name) {
@@ -229,7 +229,7 @@ std::vector<PairedRow> paired_rows(const std::vector<SweepEntry>& entries, bool 
       }
     };
     add(0, c.runs(), {});
-    if (!per_point) continue;
+    if (!per_point || c.grid_axes() == 0) continue;
     const std::vector<SweepCell> cell = sweep_cells(c, *base.results);
     for (std::int64_t j = 0; j < cells && j < static_cast<std::int64_t>(cell.size()); ++j)
       add(j * r, (j + 1) * r, cell[static_cast<std::size_t>(j)].point);
@@ -279,13 +279,15 @@ std::string sweep_paired_markdown(const std::string& scenario,
                                   const std::vector<SweepEntry>& entries) {
   const std::vector<PairedRow> rows = paired_rows(entries, false);
   if (rows.empty()) return {};
+  const bool grid = entries.front().campaign->grid_axes() > 0;
   std::string md = fmt::format(
       "# afsmc sweep: {}, paired\n\nEach controller against `{}` on the same realizations (the "
-      "same seeds, current and drawn values), pooled over the grid: per metric the means over "
-      "the pairs of runs both finished with their 95 % intervals (Student's t), the mean "
-      "difference (controller − baseline) with its interval, and the two-sided p of Wilcoxon's "
-      "signed-rank test of the differences. Per grid point: paired.csv.\n",
-      md_cell(scenario), md_cell(entries.front().controller));
+      "same seeds, current and drawn values){}: per metric the means over the pairs of runs both "
+      "finished with their 95 % intervals (Student's t), the mean difference (controller − "
+      "baseline) with its interval, and the two-sided p of Wilcoxon's signed-rank test of the "
+      "differences.{}\n",
+      md_cell(scenario), md_cell(entries.front().controller), grid ? ", pooled over the grid" : "",
+      grid ? " Per grid point: paired.csv." : "");
   std::string current;
   for (const PairedRow& row : rows) {
     if (row.controller != current) {
@@ -309,14 +311,20 @@ std::string sweep_envelope_markdown(const std::string& scenario,
   check_sweep_entry(entries.front());
   const Campaign& first = *entries.front().campaign;
   const auto a = sweep_axes(first);
-  const std::string key1 = first.vary()[0].key;
-  std::string md = fmt::format(
-      "# afsmc sweep: {}\n\nEvery controller flies the same grid points with the same {} "
-      "realization{} per point (the same seeds and current). Pass rate: the fraction of a "
-      "point's realizations that finished within the acceptance. Passing envelope: where every "
-      "realization passed.\n",
-      md_cell(scenario), first.options().realizations,
-      first.options().realizations == 1 ? "" : "s");
+  const std::string key1 = a.empty() ? std::string() : first.vary()[0].key;
+  const std::int64_t r = first.options().realizations;
+  std::string md =
+      a.empty()
+          ? fmt::format(
+                "# afsmc sweep: {}\n\nEvery controller flies the scenario as written on the same "
+                "{} realization{} (the same seeds and current).\n",
+                md_cell(scenario), r, r == 1 ? "" : "s")
+          : fmt::format(
+                "# afsmc sweep: {}\n\nEvery controller flies the same grid points with the same "
+                "{} realization{} per point (the same seeds and current). Pass rate: the fraction "
+                "of a point's realizations that finished within the acceptance. Passing envelope: "
+                "where every realization passed.\n",
+                md_cell(scenario), r, r == 1 ? "" : "s");
   std::vector<std::vector<SweepCell>> all;
   std::vector<std::int64_t> flown;
   std::string never, partly;
@@ -341,6 +349,14 @@ std::string sweep_envelope_markdown(const std::string& scenario,
       md += fmt::format(
           "\n## {}\n\nNever flown: the sweep was interrupted before this controller's turn.\n",
           md_cell(entries[k].controller));
+      continue;
+    }
+    if (a.empty()) {  // no grid: one point, the scenario as written
+      const SweepCell& c = cells.front();
+      md += fmt::format(
+          "\n## {}\n\nWithin the acceptance: {} of {} realizations ({} finished, {} diverged, {} "
+          "bad input).\n",
+          md_cell(entries[k].controller), c.passed, c.runs, c.finished, c.diverged, c.bad_input);
       continue;
     }
     std::int64_t passing = 0, cells_flown = 0;
@@ -389,7 +405,7 @@ std::string sweep_envelope_markdown(const std::string& scenario,
     }
     md += envelope;
   }
-  if (entries.size() == 2 && flown[0] > 0 && flown[1] > 0) {
+  if (entries.size() == 2 && flown[0] > 0 && flown[1] > 0 && !a.empty()) {
     std::int64_t both = 0, first_only = 0, second_only = 0, neither = 0;
     for (std::size_t c = 0; c < all[0].size(); ++c) {
       if (all[0][c].runs == 0 || all[1][c].runs == 0) continue;  // not flown by both
@@ -408,9 +424,13 @@ std::string sweep_envelope_markdown(const std::string& scenario,
         md_cell(entries[0].controller), first_only, md_cell(entries[1].controller), second_only,
         neither);
   }
-  md +=
-      "\nFiles: `grid.csv` (every point of every controller), `figures/`, and per controller "
-      "its campaign folder (runs.csv, summary.md, summary.json, envelope.csv).\n";
+  md += a.empty()
+            ? "\nFiles: `grid.csv` (a row per controller), `paired.md` and `paired.csv` (with "
+              "two controllers or more), and per controller its campaign folder (runs.csv, "
+              "summary.md, summary.json, envelope.csv, figures/).\n"
+            : "\nFiles: `grid.csv` (every point of every controller), `figures/`, and per "
+              "controller its campaign folder (runs.csv, summary.md, summary.json, "
+              "envelope.csv).\n";
   return md;
 }
 

@@ -130,6 +130,9 @@ add_test(NAME cli.tune
 add_test(NAME cli.sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:afsmc> ${disturbed}
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep)
+add_test(NAME cli.compare_realizations
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_realizations.sh $<TARGET_FILE:afsmc> ${disturbed}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compare_realizations)
 # MPI ranks (Release only: OpenMPI's own allocations trip LeakSanitizer).
 if(AFSMC_WITH_MPI AND NOT AFSMC_SANITIZE)
   add_test(NAME cli.campaign_mpi_determinism

@@ -67,22 +67,22 @@ TEST(Baselines, IntegralSmcMeetsTheAcceptanceOnBothPaperCases) {
   }
 }
 
-// The fair baseline of the robust presets: their conventional SMC has the AFSMC's boundary layer
-// (and shares the channel's depth integral and pitch limit), holds both channels on both robust
-// cases with a smooth fin (pure SMC: stern-plane TV of 600-1400 deg/s, docs/results.md), and
-// leaves the steady heading offset the adaptive law learns away in calm water.
-TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
+// The fair baseline of the robust presets: their conventional SMC has a boundary layer like the
+// AFSMC's (each tuned alike, docs/tuning.md; it shares the channel's depth integral and pitch
+// limit), holds both channels on both robust cases with a smooth fin (pure SMC: stern-plane TV of
+// 600-1400 deg/s, docs/results.md), and leaves the steady heading offset the adaptive law learns
+// away in calm water.
+TEST(Baselines, RobustPresetsFlyTheSmcWithABoundaryLayerLikeTheAfsmcs) {
   FlownRun calm, learnt;  // robust-nominal: the SMC and the AFSMC
   for (const char* name : {"robust-nominal", "robust-disturbed"}) {
     const afsmc::Scenario s = afsmc::io::load_scenario(
         fs::path(AFSMC_SOURCE_DIR) / "scenarios" / (std::string(name) + ".toml"), {});
     const auto& depth = s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws;
     const auto& heading = s.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws;
-    EXPECT_EQ(depth.get<afsmc::SmcLaw>().boundary_layer,
-              depth.get<afsmc::AfsmcLaw>().boundary_layer);
-    EXPECT_EQ(heading.get<afsmc::SmcLaw>().boundary_layer,
-              heading.get<afsmc::AfsmcLaw>().boundary_layer);
-    EXPECT_GT(depth.get<afsmc::SmcLaw>().boundary_layer, 0.0);
+    for (const auto* laws : {&depth, &heading}) {
+      EXPECT_GT(laws->get<afsmc::SmcLaw>().boundary_layer, 0.0) << name;
+      EXPECT_GT(laws->get<afsmc::AfsmcLaw>().boundary_layer, 0.0) << name;
+    }
     const FlownRun smc = fly(name, {"depth.controller=smc", "heading.controller=smc"});
     const FlownRun adaptive = fly(name, {});
     if (std::string_view(name) == "robust-nominal") {
@@ -92,8 +92,8 @@ TEST(Baselines, RobustPresetsFlyTheSmcWithTheAfsmcsBoundaryLayer) {
     EXPECT_TRUE(smc.acceptance.passed()) << name << ": " << describe(smc);
     EXPECT_LT(afsmc::rad2deg(smc.depth.total_variation_rate), 5.0) << name;
     EXPECT_LT(afsmc::rad2deg(smc.heading.total_variation_rate), 15.0) << name;
-    // What the adaptation buys on these cases: less heading IAE than the tuned SMC, with no
-    // more rudder activity.
+    // What the adaptation buys on these cases, both tuned alike: less heading IAE than the SMC
+    // (which has no integral action in heading), with no more rudder activity.
     EXPECT_LT(adaptive.heading.iae, 0.9 * smc.heading.iae) << name;
     EXPECT_LT(adaptive.heading.total_variation_rate, smc.heading.total_variation_rate) << name;
   }

@@ -106,8 +106,10 @@ TEST(RobustVariants, DiagnosticsShowWhereTheLyapunovArgumentApplies) {
 }
 
 // The robust presets (κ̂ on s_Δ, switching σ, projection) stop their estimates under an hour of
-// sensor noise: κ̂ does not grow over the last 10 % of the run and B̂'s distance from B̂(0)
-// changes by less than 0.01 in the second half hour, within 2·M0. Two negative controls that the
+// sensor noise: κ̂ does not grow over the last 10 % of the run and B̂'s distance from B̂(0) stays
+// at or below M0 (+ 0.05) all hour: it changes by less than 0.01 in the second half hour, or is
+// still approaching M0 from below (the tuned depth α1 = 1.1 takes ≈ 2 h under this noise; it is
+// then held at 0.30 to 6 h, docs/results.md). Two negative controls that the
 // same measures catch: the pure law, and the same preset without s_Δ and σ (its κ̂ still winds up
 // inside the boundary layer).
 TEST(RobustVariants, TheRobustPresetsEstimatesStopGrowingUnderNoise) {
@@ -125,6 +127,7 @@ TEST(RobustVariants, TheRobustPresetsEstimatesStopGrowingUnderNoise) {
     const std::string suffix = c == 0 ? "pitch" : "yaw";
     EXPECT_EQ(robust->sliding(c)->kappa_growth_rate, 0.0) << suffix;
     // ‖B̂(t) − B̂(0)‖: the switching σ holds it near M0 = 0.3; it neither grows nor drifts.
+    constexpr double kM0 = 0.3;
     const auto distance = [&](double t) {
       double d2 = 0.0;
       for (int r = 0; r < 6; ++r) {
@@ -134,8 +137,12 @@ TEST(RobustVariants, TheRobustPresetsEstimatesStopGrowingUnderNoise) {
       }
       return std::sqrt(d2);
     };
-    EXPECT_LT(std::abs(distance(3600.0) - distance(1800.0)), 0.01) << suffix;
-    EXPECT_LT(distance(3600.0), 2.0 * 0.3) << suffix;
+    for (double t = 0.0; t <= 3600.0; t += 60.0)
+      EXPECT_LT(distance(t), kM0 + 0.05) << suffix << " at " << t << " s";
+    if (distance(3600.0) < kM0 - 0.01)  // still approaching M0
+      EXPECT_GT(distance(3600.0), distance(1800.0)) << suffix;
+    else
+      EXPECT_LT(std::abs(distance(3600.0) - distance(1800.0)), 0.01) << suffix;
     EXPECT_GT(pure->sliding(c)->kappa_growth_rate, 0.005) << suffix;
     EXPECT_GT(winding->sliding(c)->kappa_growth_rate, 1e-4) << suffix;
   }
