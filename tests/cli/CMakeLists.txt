@@ -116,6 +116,9 @@ if(NOT AFSMC_SANITIZE)
   add_test(NAME scripts.benchmark_tuning
            COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-tuning && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-tuning.sh $d > /dev/null && test $(grep -c '^| tuned |' $d/tuning.md) -eq 6 && test -s $d/tora-smc/tuned.toml")
   set_tests_properties(scripts.remus_study scripts.benchmark_tuning PROPERTIES COST 20)
+  # The tuned SMCs' reaching check of docs/plants.md: a row per plant, 90 points in reaching.csv.
+  add_test(NAME scripts.benchmark_reaching
+           COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-reaching && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-reaching.sh $d > /dev/null && test $(grep -c '^| [bcT]' $d/reaching.md) -eq 3 && test $(wc -l < $d/reaching.csv) -eq 91")
   # The fair trial of docs/results.md runs: two paired tables (smc and integral_smc against afsmc),
   # 4 metrics each, over 30 pairs.
   add_test(NAME scripts.fair_trial
