@@ -104,10 +104,13 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
       renamed("vehicle",
               {{"amplitude_limit", "fin_limit_deg"},
                {"rate_limit", "fin_rate_limit_deg_s"},
-               {"time_constant", "fin_time_constant_s"}},
+               {"time_constant", "fin_time_constant_s"},
+               {"deadband", "fin_deadband_deg"},
+               {"quantization", "fin_quantization_deg"}},
               [&] {
                 return FinActuator({deg2rad(v.fin_limit_deg), deg2rad(v.fin_rate_limit_deg_s),
-                                    v.fin_time_constant_s});
+                                    v.fin_time_constant_s, deg2rad(v.fin_deadband_deg),
+                                    deg2rad(v.fin_quantization_deg)});
               });
   OceanCurrent current(current_model(c.current), seed);
   const SensorsConfig& n = c.sensors;

@@ -34,6 +34,8 @@ struct VehicleConfig {
   double fin_limit_deg = rad2deg(FinActuatorParameters{}.amplitude_limit);
   double fin_rate_limit_deg_s = rad2deg(FinActuatorParameters{}.rate_limit);
   double fin_time_constant_s = FinActuatorParameters{}.time_constant;
+  double fin_deadband_deg = rad2deg(FinActuatorParameters{}.deadband);
+  double fin_quantization_deg = rad2deg(FinActuatorParameters{}.quantization);
   double fin_coefficient_factor = 1.0;
   std::vector<std::pair<std::string, double>> coefficients;  //!< [vehicle.coefficients]
 
@@ -74,6 +76,15 @@ inline void describe(schema::Visitor& v, VehicleConfig& c) {
            {"deg/s", schema::kNonNegative, "fin servo rate limit; 0 = none"});
   v.number("fin_time_constant_s", c.fin_time_constant_s,
            {"s", schema::kNonNegative, "first-order fin servo lag; 0 = none"});
+  v.number("fin_deadband_deg", c.fin_deadband_deg,
+           {"deg", schema::kNonNegative,
+            "fin servo deadband: a position error within it is not corrected; 0 = none"});
+  v.number("fin_quantization_deg", c.fin_quantization_deg,
+           {"deg", schema::kNonNegative, "fin encoder step: commands rounded to it; 0 = none"});
+  v.check(c.fin_deadband_deg < c.fin_limit_deg, "fin_deadband_deg",
+          "must be below fin_limit_deg = " + schema::shortest(c.fin_limit_deg));
+  v.check(c.fin_quantization_deg < c.fin_limit_deg, "fin_quantization_deg",
+          "must be below fin_limit_deg = " + schema::shortest(c.fin_limit_deg));
   v.number("fin_coefficient_factor", c.fin_coefficient_factor,
            {"1", schema::kPositive,
             "plant-only factor on Yuudr, Zuuds, Muuds, Nuudr (the paper's +100 % = 2); the "

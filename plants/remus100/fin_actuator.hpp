@@ -12,15 +12,18 @@ namespace afsmc::plants::remus100 {
 
 //! The fin actuators: parameters plus their state, the actual deflections δ = [δs, δr] [rad]
 //! that the plant sees. advance(command, h) moves them over one integration step h with the
-//! command held: the lag is discretized exactly (δ ← δ + (1 − e^(−h/τ))·(δ_cmd − δ)), the change
-//! is then limited to ±rate·h and the result clipped to ±δ_max. Without lag and rate limit the
-//! actual deflection is the clipped command, without delay. A value type; allocation-free.
+//! command held: the command is rounded to the encoder step q (q·round(δ_cmd/q)); the servo's
+//! setpoint δ_sp follows it only beyond the deadband b (δ_sp ← clamp(δ_sp, δ_cmd − b/2,
+//! δ_cmd + b/2): a play of width b, no correction of an error within it); the lag is discretized
+//! exactly (δ ← δ + (1 − e^(−h/τ))·(δ_sp − δ)), the change is then limited to ±rate·h and the
+//! result clipped to ±δ_max. Without them all the actual deflection is the clipped command,
+//! without delay. A value type; allocation-free.
 class FinActuator {
  public:
   //! Throws ParameterError for invalid parameters or an initial deflection beyond the limit.
   explicit FinActuator(const FinActuatorParameters& parameters = {},
                        const FinVector& initial = FinVector::Zero())
-      : parameters_(parameters), commanded_(initial), actual_(initial) {
+      : parameters_(parameters), commanded_(initial), setpoint_(initial), actual_(initial) {
     parameters_.validate();
     require(initial.allFinite(), "initial", "fin deflections must be finite");
     require(initial.cwiseAbs().maxCoeff() <= parameters_.amplitude_limit, "initial",
@@ -41,8 +44,13 @@ class FinActuator {
     const bool rate_limited = rate > 0.0 && std::isfinite(rate);
     const double max_change = rate * h;
     const double limit = parameters_.amplitude_limit;
+    const double q = parameters_.quantization;
+    const double half_band = 0.5 * parameters_.deadband;
     for (Eigen::Index i = 0; i < actual_.size(); ++i) {
-      double next = tau > 0.0 ? actual_[i] + lag_gain_ * (command[i] - actual_[i]) : command[i];
+      const double target = q > 0.0 ? q * std::round(command[i] / q) : command[i];
+      setpoint_[i] = std::clamp(setpoint_[i], target - half_band, target + half_band);
+      const double sp = setpoint_[i];
+      double next = tau > 0.0 ? actual_[i] + lag_gain_ * (sp - actual_[i]) : sp;
       if (rate_limited) next = actual_[i] + std::clamp(next - actual_[i], -max_change, max_change);
       actual_[i] = std::clamp(next, -limit, limit);
     }
@@ -54,6 +62,7 @@ class FinActuator {
     const double limit = parameters_.amplitude_limit;
     actual_ = deflection.cwiseMax(-limit).cwiseMin(limit);
     commanded_ = deflection;
+    setpoint_ = actual_;
   }
 
   //! The last command δ_cmd = [δs, δr] [rad] (unclipped).
@@ -65,6 +74,7 @@ class FinActuator {
  private:
   FinActuatorParameters parameters_;
   FinVector commanded_;
+  FinVector setpoint_;  // the servo's setpoint, after quantization and deadband
   FinVector actual_;
   double cached_h_ = -1.0;
   double lag_gain_ = 1.0;

@@ -1,4 +1,5 @@
-// Fin actuators (fin_actuator.hpp): amplitude limit, rate limit, exact first-order lag.
+// Fin actuators (fin_actuator.hpp): amplitude limit, rate limit, exact first-order lag,
+// quantization and deadband.
 #include "plants/remus100/fin_actuator.hpp"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc/random.hpp"
@@ -99,6 +101,41 @@ TEST(FinActuator, ZeroStepOnlyRecordsTheCommand) {
   EXPECT_EQ(fins.actual(), FinVector(afsmc::plants::remus100::kPresteroFinLimit, -0.01));
 }
 
+TEST(FinActuator, QuantizationRoundsTheCommandToTheEncoderStep) {
+  FinActuatorParameters p;
+  p.quantization = afsmc::deg2rad(0.5);
+  FinActuator fins(p);
+  const double q = p.quantization;
+  for (const double c : {0.0, 0.001, 0.2 * q, 0.49 * q, 0.51 * q, 1.3 * q, -2.74 * q, 0.1}) {
+    fins.advance(FinVector(c, -c), 0.01);
+    EXPECT_DOUBLE_EQ(fins.actual()[0], q * std::round(c / q)) << c;
+    EXPECT_DOUBLE_EQ(fins.actual()[1], q * std::round(-c / q)) << c;
+    EXPECT_LE(std::abs(fins.actual()[0] - c), 0.5 * q + 1e-15) << c;
+  }
+}
+
+TEST(FinActuator, ADeadbandIsAPlayTheServoDoesNotCorrect) {
+  // Width b: the fin follows the command only once it leaves [δ − b/2, δ + b/2], then trails it
+  // by b/2; reversing, it stays put until the command has crossed the whole band.
+  FinActuatorParameters p;
+  p.deadband = afsmc::deg2rad(1.0);
+  FinActuator fins(p);
+  const double half = 0.5 * p.deadband;
+  const auto at = [&](double c) { return fins.advance(FinVector(c, c), 0.01)[0]; };
+  EXPECT_DOUBLE_EQ(at(0.9 * half), 0.0);         // inside the band: no motion
+  EXPECT_DOUBLE_EQ(at(-0.9 * half), 0.0);        // still inside
+  EXPECT_DOUBLE_EQ(at(3.0 * half), 2.0 * half);  // left it: trails by b/2
+  EXPECT_DOUBLE_EQ(at(2.0 * half), 2.0 * half);  // reversing within the band: holds
+  EXPECT_DOUBLE_EQ(at(1.0 * half), 2.0 * half);  // at the band's other edge: still holds
+  EXPECT_DOUBLE_EQ(at(-1.0 * half), 0.0);        // crossed it: trails from the other side
+  // With a lag, the lag acts on the setpoint the deadband leaves.
+  p.time_constant = 0.2;
+  FinActuator lagged(p);
+  for (int k = 0; k < 400; ++k)
+    lagged.advance(FinVector(0.1, 0.1), 0.01);
+  EXPECT_NEAR(lagged.actual()[0], 0.1 - half, 1e-9);
+}
+
 TEST(FinActuator, RejectsBadParameters) {
   const auto rejects = [](FinActuatorParameters p, const char* name) {
     try {
@@ -131,6 +168,12 @@ TEST(FinActuator, RejectsBadParameters) {
   p.rate_limit = std::numeric_limits<double>::infinity();  // = no rate limit: fine
   EXPECT_NO_THROW(FinActuator{p});
   EXPECT_THROW(FinActuator({}, FinVector(0.5, 0.0)), afsmc::ParameterError);  // beyond 13.6°
+  for (const char* name : {"deadband", "quantization"})
+    for (const double bad : {-0.01, nan, 1.0}) {  // 1 rad: beyond the 13.6° limit
+      p = {};
+      (std::string_view(name) == "deadband" ? p.deadband : p.quantization) = bad;
+      rejects(p, name);
+    }
 }
 
 }  // namespace

@@ -75,8 +75,9 @@ struct Proportional {
   void report(std::size_t, afsmc::ReportSink& sink) const { sink.number("K", K); }
 };
 
-afsmc::sim::LoopTiming timing(double duration, double step, double Ts, double log) {
-  return afsmc::sim::LoopTiming::of({duration, step, Ts, log, 1});
+afsmc::sim::LoopTiming timing(double duration, double step, double Ts, double log,
+                              double delay = 0.0) {
+  return afsmc::sim::LoopTiming::of({duration, step, Ts, log, 1, delay});
 }
 
 TEST(SampledLoop, ZeroOrderHoldMatchesTheExactDiscreteSolution) {
@@ -102,6 +103,54 @@ TEST(SampledLoop, ZeroOrderHoldMatchesTheExactDiscreteSolution) {
     const double u = K * (r - tr.column("x")[k]);
     EXPECT_DOUBLE_EQ(tr.column("u")[k], u);  // the command logged at t_k is the one held after
     x = decay * x + (1.0 - decay) * (b / a) * u;
+  }
+}
+
+TEST(SampledLoop, AComputationDelayAppliesEachCommandLaterInClosedForm) {
+  // A delay D = d·h (h = Ts/4): over [t_k, t_k + D) the command of t_{k-1} still acts (before the
+  // first: the actuator's initial 0), over [t_k + D, t_{k+1}) u_k. For D = Ts (d = 4) that is
+  // x_{k+1} = e^{−aTs}·x_k + (1 − e^{−aTs})·(b/a)·u_{k−1}; for D = Ts/4 the two pieces in turn;
+  // and for D = 2.5·Ts (d = 10) the command of t_{k−3} then of t_{k−2}.
+  const double a = 0.8, b = 2.0, K = 1.5, Ts = 0.1, r = 1.0, h = Ts / 4;
+  for (const int d : {1, 4, 10}) {
+    afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> loop(
+        FirstOrderPlant(a, b, 0.0), Proportional{K}, {afsmc::ConstantReference{r}},
+        timing(5.0, h, Ts, Ts, d * h));
+    (void)loop.record();
+    loop.run();
+    ASSERT_EQ(loop.status().code, RunStatus::Code::finished) << d;
+    const auto& tr = loop.trajectory();
+    std::vector<double> u;  // the commands computed at t_0, t_1, …
+    double x = 0.0;
+    // x after a time τ with the command v held: e^{−aτ}·x + (1 − e^{−aτ})·(b/a)·v
+    const auto hold = [&](double tau, double v) {
+      x = std::exp(-a * tau) * x + (1.0 - std::exp(-a * tau)) * (b / a) * v;
+    };
+    for (std::size_t k = 0; k + 1 < tr.rows(); ++k) {
+      EXPECT_NEAR(tr.column("x")[k], x, 1e-8) << "d = " << d << ", k = " << k;
+      u.push_back(K * (r - tr.column("x")[k]));
+      const auto command = [&](std::ptrdiff_t period) {
+        return period < 0 ? 0.0 : u[static_cast<std::size_t>(period)];
+      };
+      const std::ptrdiff_t whole = d / 4;  // D = whole·Ts + rest·h
+      const double rest = d % 4;
+      const auto kk = static_cast<std::ptrdiff_t>(k);
+      hold(rest * h, command(kk - whole - 1));
+      hold(Ts - rest * h, command(kk - whole));
+    }
+  }
+}
+
+TEST(SampledLoop, AComputationDelayIsCheckedAgainstTheTiming) {
+  using afsmc::sim::LoopTiming;
+  EXPECT_NO_THROW((void)LoopTiming::of({5.0, 0.01, 0.1, 0.1, 1, 1.0}));  // 10 periods
+  for (const double bad : {-0.01, 0.015, 1.01, std::nan("")}) {
+    try {
+      (void)LoopTiming::of({5.0, 0.01, 0.1, 0.1, 1, bad});
+      ADD_FAILURE() << bad;
+    } catch (const afsmc::ParameterError& e) {
+      EXPECT_EQ(e.parameter(), "computation_delay_s") << bad;
+    }
   }
 }
 

@@ -96,7 +96,12 @@ INSTANTIATE_TEST_SUITE_P(
              "paper-disturbed.toml",
              {"depth.controller=integral_smc", "heading.controller=integral_smc"}},
         Case{"fixed", "paper-disturbed.toml", {"depth.controller=fixed"}},
-        Case{"sensor_noise", "robust-disturbed.toml", {"sensors.z_m=0.05", "sensors.psi_deg=0.5"}}),
+        Case{"sensor_noise", "robust-disturbed.toml", {"sensors.z_m=0.05", "sensors.psi_deg=0.5"}},
+        // a computation delay, deadband and quantization of the fins, a rate limit
+        Case{"autopilot_20hz", "autopilot-20hz.toml", {}},
+        Case{"delay_within_a_period",
+             "robust-disturbed.toml",
+             {"simulation.computation_delay_s=0.03"}}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
       return std::string(param_info.param.name);
     });

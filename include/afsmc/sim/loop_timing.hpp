@@ -17,6 +17,7 @@ struct LoopTiming {
   int substeps = 1;        //!< n
   int log_every = 1;       //!< m
   std::int64_t steps = 0;  //!< N
+  int delay_steps = 0;     //!< the computation delay in plant steps, ≤ kMaxDelayPeriods·n
 
   //! Throws ParameterError naming the key ("control_period_s", "log_period_s", …) at fault.
   [[nodiscard]] static LoopTiming of(const SimulationConfig& s) {
@@ -28,6 +29,11 @@ struct LoopTiming {
             "must be an integer multiple of step_s");
     require(is_multiple(s.log_period_s, s.control_period_s), "log_period_s",
             "must be an integer multiple of control_period_s");
+    require_non_negative(s.computation_delay_s, "computation_delay_s");
+    require(s.computation_delay_s == 0.0 || is_multiple(s.computation_delay_s, s.step_s),
+            "computation_delay_s", "must be 0 or an integer multiple of step_s");
+    require(!(s.computation_delay_s > kMaxDelayPeriods * s.control_period_s * (1.0 + 1e-9)),
+            "computation_delay_s", "must be at most 10 control periods");
     require(!(s.duration_s / s.step_s > kMaxPlantSteps), "duration_s",
             "the run would take more than 2e8 plant steps");
     require(!(s.duration_s / s.log_period_s > kMaxLogRows), "log_period_s",
@@ -39,6 +45,7 @@ struct LoopTiming {
     t.h = t.Ts / t.substeps;
     t.log_every = static_cast<int>(std::lround(s.log_period_s / s.control_period_s));
     t.steps = static_cast<std::int64_t>(std::llround(s.duration_s / t.Ts));
+    t.delay_steps = static_cast<int>(std::lround(s.computation_delay_s / s.step_s));
     return t;
   }
 };

@@ -13,6 +13,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -98,6 +99,9 @@ concept SlidingAutopilot = requires(const A& a, std::size_t c) {
 //! disturbances advancing every h. After the last step t_N = duration the final sample is logged
 //! and the run finishes; a non-finite state, command or logged value (a row with one is not
 //! written: the log ends at the last finite row), or the plant's own divergence check, stops it.
+//! With a computation delay D (LoopTiming::delay_steps plant steps), the command computed at t_k
+//! reaches the actuators at t_k + D and holds until the next one arrives; before the first one
+//! arrives, the actuators are commanded to where they start (the plant's initial actuator).
 //! Logged rows go to the sinks attached (attach, record): the loop itself keeps no log, so its
 //! memory does not grow with the run. step() allocates nothing (but for the reason of a
 //! divergence).
@@ -117,6 +121,7 @@ class SampledLoop {
         x_(plant_.initial_state()),
         metrics_(make_metrics()),
         spectra_(make_spectra()) {
+    pending_.fill(initial_command());
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c) {
         sliding_specs_[c] = autopilot_.sliding_spec(c);
@@ -195,8 +200,9 @@ class SampledLoop {
       status_ = {RunStatus::Code::finished, t, {}};
       return false;
     }
+    pending_[static_cast<std::size_t>(k_ % kPending)] = command;
     for (int j = 0; j < timing_.substeps; ++j) {
-      const auto inputs = plant_.actuate(command, timing_.h);
+      const auto inputs = plant_.actuate(timing_.delay_steps == 0 ? command : applied(j), timing_.h);
       stepper_.do_step(
           [&](const State& y, State& dydt, double) { plant_.derivative(y, inputs, dydt); }, x_,
           t + j * timing_.h, timing_.h);
@@ -287,6 +293,27 @@ class SampledLoop {
     return nullptr;
   }
 
+  // The command that reaches the actuators over plant step j of this period: the one computed
+  // delay_steps plant steps earlier (its period's), or before the first, the initial one.
+  [[nodiscard]] const typename P::Command& applied(int j) const noexcept {
+    const std::int64_t n = k_ * timing_.substeps + j - timing_.delay_steps;
+    if (n < 0) return initial_command_;
+    return pending_[static_cast<std::size_t>((n / timing_.substeps) % kPending)];
+  }
+
+  // The command that holds the actuators where they start: their initial positions.
+  [[nodiscard]] typename P::Command initial_command() {
+    typename P::Command u{};
+    if constexpr (std::is_arithmetic_v<typename P::Command>) {
+      u = plant_.actuator(0);
+    } else {
+      for (std::size_t c = 0; c < C; ++c)
+        u(static_cast<Eigen::Index>(c)) = plant_.actuator(c);
+    }
+    initial_command_ = u;
+    return u;
+  }
+
   // Ends the run as diverged at t with `why` (the one allocation of such a run); false.
   bool stop(double t, std::string why) noexcept {
     status_ = {RunStatus::Code::diverged, t, std::move(why)};
@@ -318,6 +345,9 @@ class SampledLoop {
     return "the command is not finite";
   }
 
+  // The last commands, for the computation delay: at most kMaxDelayPeriods periods back.
+  static constexpr std::int64_t kPending = kMaxDelayPeriods + 2;
+
   P plant_;
   A autopilot_;
   References references_;
@@ -325,6 +355,8 @@ class SampledLoop {
   State x_;
   std::array<ChannelMetrics, C> metrics_;
   std::array<WelchSpectrum, C> spectra_;
+  typename P::Command initial_command_{};
+  std::array<typename P::Command, kPending> pending_{};
   std::array<std::optional<SlidingDiagnostics>, C> sliding_;
   std::array<SlidingSpec, C> sliding_specs_;
   boost::numeric::odeint::runge_kutta4<State, double, State, double,

@@ -12,6 +12,8 @@ namespace afsmc::sim {
 //! Limits that keep a scenario from asking for a run that cannot finish or fit in memory.
 inline constexpr double kMaxPlantSteps = 2e8;  //!< plant integration steps of one run
 inline constexpr double kMaxLogRows = 2e7;     //!< logged rows of one run
+//! The longest computation delay, in control periods (the loop keeps that many commands).
+inline constexpr int kMaxDelayPeriods = 10;
 
 //! [simulation]: the timing of a run, for every plant.
 struct SimulationConfig {
@@ -20,6 +22,9 @@ struct SimulationConfig {
   double control_period_s = 0.01;
   double log_period_s = 0.05;
   std::int64_t seed = 1;
+  //! From a sample t_k to its command reaching the actuators [s]: 0 (the command acts over
+  //! [t_k, t_k + Ts), a ZOH) or an integer multiple of step_s up to kMaxDelayPeriods periods.
+  double computation_delay_s = 0.0;
 
   bool operator==(const SimulationConfig&) const = default;
 };
@@ -37,6 +42,10 @@ inline void describe(schema::Visitor& v, SimulationConfig& s) {
            {"s", schema::kPositive, "controller period Ts, an integer multiple of step_s"});
   v.number("log_period_s", s.log_period_s,
            {"s", schema::kPositive, "logging period, an integer multiple of control_period_s"});
+  v.number("computation_delay_s", s.computation_delay_s,
+           {"s", schema::kNonNegative,
+            "from a sample to its command reaching the actuators (the autopilot's computation "
+            "and bus): 0 or an integer multiple of step_s, at most 10 control periods"});
   v.integer("seed", s.seed, 0, std::numeric_limits<std::int64_t>::max(),
             {"", {}, "seed of every random process of the run"});
   const auto text = schema::shortest;
@@ -44,6 +53,12 @@ inline void describe(schema::Visitor& v, SimulationConfig& s) {
           "must be an integer multiple of step_s = " + text(s.step_s));
   v.check(is_multiple(s.log_period_s, s.control_period_s), "log_period_s",
           "must be an integer multiple of control_period_s = " + text(s.control_period_s));
+  v.check(s.computation_delay_s == 0.0 || is_multiple(s.computation_delay_s, s.step_s),
+          "computation_delay_s", "must be 0 or an integer multiple of step_s = " + text(s.step_s));
+  v.check(!(s.computation_delay_s > kMaxDelayPeriods * s.control_period_s * (1.0 + 1e-9)),
+          "computation_delay_s",
+          "must be at most 10 control periods (" + text(kMaxDelayPeriods * s.control_period_s) +
+              " s)");
   // A run of N = round(duration_s/control_period_s) control periods: at least one (N = 0 would
   // fly nothing and report the run finished).
   v.check(!(s.duration_s < s.control_period_s), "duration_s",
