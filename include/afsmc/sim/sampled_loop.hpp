@@ -202,7 +202,8 @@ class SampledLoop {
     }
     pending_[static_cast<std::size_t>(k_ % kPending)] = command;
     for (int j = 0; j < timing_.substeps; ++j) {
-      const auto inputs = plant_.actuate(timing_.delay_steps == 0 ? command : applied(j), timing_.h);
+      const auto inputs =
+          plant_.actuate(timing_.delay_steps == 0 ? command : applied(j), timing_.h);
       stepper_.do_step(
           [&](const State& y, State& dydt, double) { plant_.derivative(y, inputs, dydt); }, x_,
           t + j * timing_.h, timing_.h);

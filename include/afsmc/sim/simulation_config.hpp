@@ -55,10 +55,10 @@ inline void describe(schema::Visitor& v, SimulationConfig& s) {
           "must be an integer multiple of control_period_s = " + text(s.control_period_s));
   v.check(s.computation_delay_s == 0.0 || is_multiple(s.computation_delay_s, s.step_s),
           "computation_delay_s", "must be 0 or an integer multiple of step_s = " + text(s.step_s));
-  v.check(!(s.computation_delay_s > kMaxDelayPeriods * s.control_period_s * (1.0 + 1e-9)),
-          "computation_delay_s",
-          "must be at most 10 control periods (" + text(kMaxDelayPeriods * s.control_period_s) +
-              " s)");
+  v.check(
+      !(s.computation_delay_s > kMaxDelayPeriods * s.control_period_s * (1.0 + 1e-9)),
+      "computation_delay_s",
+      "must be at most 10 control periods (" + text(kMaxDelayPeriods * s.control_period_s) + " s)");
   // A run of N = round(duration_s/control_period_s) control periods: at least one (N = 0 would
   // fly nothing and report the run finished).
   v.check(!(s.duration_s < s.control_period_s), "duration_s",
