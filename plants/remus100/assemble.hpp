@@ -86,7 +86,9 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 
 //! The vehicle at its initial state, from `vehicle`, `current` and `sensors` (random processes
 //! seeded with `seed`).
-[[nodiscard]] inline Vehicle make_vehicle(const RemusConfig& c, std::uint64_t seed) {
+//! Ts: the control period [s] the sensors sample in.
+[[nodiscard]] inline Vehicle make_vehicle(const RemusConfig& c, std::uint64_t seed,
+                                          double Ts = 0.01) {
   const VehicleConfig& v = c.vehicle;
   const Remus100Coefficients coefficients_ = coefficients(v);
   Remus100 dynamics = [&] {
@@ -120,11 +122,37 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
                {"theta", "theta_deg"},
                {"q", "q_deg_s"},
                {"psi", "psi_deg"},
-               {"r", "r_deg_s"}},
+               {"r", "r_deg_s"},
+               {"z_bias", "z_bias_m"},
+               {"theta_bias", "theta_bias_deg"},
+               {"q_bias", "q_bias_deg_s"},
+               {"psi_bias", "psi_bias_deg"},
+               {"r_bias", "r_bias_deg_s"},
+               {"z_bias_walk", "z_bias_walk_m_sqrt_s"},
+               {"theta_bias_walk", "theta_bias_walk_deg_sqrt_s"},
+               {"q_bias_walk", "q_bias_walk_deg_s_sqrt_s"},
+               {"psi_bias_walk", "psi_bias_walk_deg_sqrt_s"},
+               {"r_bias_walk", "r_bias_walk_deg_s_sqrt_s"},
+               {"depth_every", "depth_rate_hz"},
+               {"attitude_every", "attitude_rate_hz"},
+               {"rate_every", "rate_gyro_rate_hz"}},
               [&] {
-                return SensorNoise({n.z_m, deg2rad(n.theta_deg), deg2rad(n.q_deg_s),
-                                    deg2rad(n.psi_deg), deg2rad(n.r_deg_s)},
-                                   seed);
+                SensorNoiseParameters p;
+                p.z = n.z_m;
+                p.theta = deg2rad(n.theta_deg);
+                p.q = deg2rad(n.q_deg_s);
+                p.psi = deg2rad(n.psi_deg);
+                p.r = deg2rad(n.r_deg_s);
+                p.bias = {n.z_bias_m, deg2rad(n.theta_bias_deg), deg2rad(n.q_bias_deg_s),
+                          deg2rad(n.psi_bias_deg), deg2rad(n.r_bias_deg_s)};
+                p.bias_walk = {n.z_bias_walk_m_sqrt_s, deg2rad(n.theta_bias_walk_deg_sqrt_s),
+                               deg2rad(n.q_bias_walk_deg_s_sqrt_s),
+                               deg2rad(n.psi_bias_walk_deg_sqrt_s),
+                               deg2rad(n.r_bias_walk_deg_s_sqrt_s)};
+                p.depth_every = sensor_every(n.depth_rate_hz, Ts);
+                p.attitude_every = sensor_every(n.attitude_rate_hz, Ts);
+                p.rate_every = sensor_every(n.rate_gyro_rate_hz, Ts);
+                return SensorNoise(p, seed, Ts);
               });
   State x0;
   x0 << v.u0_mps, v.v0_mps, v.w0_mps, deg2rad(v.p0_deg_s), deg2rad(v.q0_deg_s), deg2rad(v.r0_deg_s),
@@ -175,8 +203,8 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 //! The whole run, ready to fly.
 [[nodiscard]] inline RemusLoop make_loop(const RemusConfig& c, const sim::SimulationConfig& s) {
   const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
-  return {make_vehicle(c, static_cast<std::uint64_t>(s.seed)), make_autopilot(c), references(c),
-          timing};
+  return {make_vehicle(c, static_cast<std::uint64_t>(s.seed), s.control_period_s),
+          make_autopilot(c), references(c), timing};
 }
 
 //! The run: the loop, judged by the [acceptance] table. Throws ParameterError naming the key at

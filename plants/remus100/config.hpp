@@ -177,6 +177,12 @@ inline void describe(schema::Visitor& v, CurrentConfig& c) {
 //! [sensors]: standard deviations of the Gaussian white noise on what the autopilots measure.
 struct SensorsConfig {
   double z_m = 0.0, theta_deg = 0.0, q_deg_s = 0.0, psi_deg = 0.0, r_deg_s = 0.0;
+  double z_bias_m = 0.0, theta_bias_deg = 0.0, q_bias_deg_s = 0.0, psi_bias_deg = 0.0,
+         r_bias_deg_s = 0.0;
+  double z_bias_walk_m_sqrt_s = 0.0, theta_bias_walk_deg_sqrt_s = 0.0,
+         q_bias_walk_deg_s_sqrt_s = 0.0, psi_bias_walk_deg_sqrt_s = 0.0,
+         r_bias_walk_deg_s_sqrt_s = 0.0;
+  double depth_rate_hz = 0.0, attitude_rate_hz = 0.0, rate_gyro_rate_hz = 0.0;  // 0: every period
 
   bool operator==(const SensorsConfig&) const = default;
 };
@@ -188,6 +194,37 @@ inline void describe(schema::Visitor& v, SensorsConfig& c) {
   v.number("q_deg_s", c.q_deg_s, {"deg/s", kNonNegative, "pitch-rate noise"});
   v.number("psi_deg", c.psi_deg, {"deg", kNonNegative, "heading noise"});
   v.number("r_deg_s", c.r_deg_s, {"deg/s", kNonNegative, "yaw-rate noise"});
+  const schema::Bound any = schema::kAnyFinite;
+  v.number("z_bias_m", c.z_bias_m, {"m", any, "depth sensor bias at t = 0"});
+  v.number("theta_bias_deg", c.theta_bias_deg, {"deg", any, "pitch bias at t = 0"});
+  v.number("q_bias_deg_s", c.q_bias_deg_s, {"deg/s", any, "pitch-rate gyro bias at t = 0"});
+  v.number("psi_bias_deg", c.psi_bias_deg, {"deg", any, "heading bias at t = 0"});
+  v.number("r_bias_deg_s", c.r_bias_deg_s, {"deg/s", any, "yaw-rate gyro bias at t = 0"});
+  const char* walk = "bias random walk: b grows by this·sqrt(dt)·N(0, 1) per sample; 0 = constant";
+  v.number("z_bias_walk_m_sqrt_s", c.z_bias_walk_m_sqrt_s, {"m/sqrt(s)", kNonNegative, walk});
+  v.number("theta_bias_walk_deg_sqrt_s", c.theta_bias_walk_deg_sqrt_s,
+           {"deg/sqrt(s)", kNonNegative, walk});
+  v.number("q_bias_walk_deg_s_sqrt_s", c.q_bias_walk_deg_s_sqrt_s,
+           {"deg/s/sqrt(s)", kNonNegative, walk});
+  v.number("psi_bias_walk_deg_sqrt_s", c.psi_bias_walk_deg_sqrt_s,
+           {"deg/sqrt(s)", kNonNegative, walk});
+  v.number("r_bias_walk_deg_s_sqrt_s", c.r_bias_walk_deg_s_sqrt_s,
+           {"deg/s/sqrt(s)", kNonNegative, walk});
+  const char* rate = "; its period an integer multiple of the control period; 0 = every period";
+  v.number("depth_rate_hz", c.depth_rate_hz,
+           {"Hz", kNonNegative, std::string("pressure depth sensor's sample rate") + rate});
+  v.number("attitude_rate_hz", c.attitude_rate_hz,
+           {"Hz", kNonNegative, std::string("attitude (AHRS: pitch, heading) sample rate") + rate});
+  v.number("rate_gyro_rate_hz", c.rate_gyro_rate_hz,
+           {"Hz", kNonNegative, std::string("rate gyros' (q, r) sample rate") + rate});
+}
+
+//! A sensor's sample rate [Hz] in control periods of Ts [s]: 1 for 0 (every period), else
+//! round(1/(rate·Ts)); 0 when 1/rate is not an integer multiple of Ts (≥ 1).
+[[nodiscard]] inline int sensor_every(double rate_hz, double Ts) noexcept {
+  if (rate_hz == 0.0) return 1;
+  if (!(rate_hz > 0.0) || !sim::is_multiple(1.0 / rate_hz, Ts)) return 0;
+  return static_cast<int>(std::lround(1.0 / (rate_hz * Ts)));
 }
 
 //! The outer loop of a successive-loop depth autopilot (depth → θ_d → fin; Prestero 2001, Fig.

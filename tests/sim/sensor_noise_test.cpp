@@ -1,5 +1,6 @@
 // Sensor noise: seeded Gaussian white noise on what the autopilots measure, from streams apart
-// from the ocean current's; the log and the metrics keep the true state.
+// from the ocean current's; the log and the metrics keep the true state. Biases, their random
+// walks and each sensor's own sample rate.
 #include "plants/remus100/sensor_noise.hpp"
 
 #include <gtest/gtest.h>
@@ -71,6 +72,103 @@ TEST(SensorNoise, RejectsNegativeOrNanDeviations) {
     EXPECT_EQ(e.parameter(), "psi");
   }
   EXPECT_THROW(SensorNoise({std::nan("")}, 1), afsmc::ParameterError);
+}
+
+TEST(SensorNoise, AConstantBiasIsAddedExactly) {
+  SensorNoiseParameters p;
+  p.bias = {0.3, 0.01, -0.002, 0.02, 0.001};
+  SensorNoise sensors(p, 1);
+  EXPECT_TRUE(sensors.active());
+  for (int k = 0; k < 3; ++k) {
+    const Measurement m = sensors.measure(kTruth);
+    EXPECT_EQ(m.z, kTruth.z + 0.3);
+    EXPECT_EQ(m.theta, kTruth.theta + 0.01);
+    EXPECT_EQ(m.q, kTruth.q - 0.002);
+    EXPECT_EQ(m.psi, kTruth.psi + 0.02);
+    EXPECT_EQ(m.r, kTruth.r + 0.001);
+  }
+}
+
+TEST(SensorNoise, EachSensorSamplesAtItsRateAndHolds) {
+  // Depth every 4 periods, attitude every 2, rates every period: a reading changes only at its
+  // sensor's samples, to the truth of then.
+  SensorNoiseParameters p;
+  p.depth_every = 4;
+  p.attitude_every = 2;
+  SensorNoise sensors(p, 1);
+  for (int k = 0; k < 12; ++k) {
+    const double t = k;
+    const Measurement m = sensors.measure({t, 10 + t, 20 + t, 30 + t, 40 + t});
+    EXPECT_EQ(m.z, 4.0 * (k / 4)) << k;
+    EXPECT_EQ(m.theta, 10.0 + 2 * (k / 2)) << k;
+    EXPECT_EQ(m.psi, 30.0 + 2 * (k / 2)) << k;
+    EXPECT_EQ(m.q, 20.0 + t) << k;
+    EXPECT_EQ(m.r, 40.0 + t) << k;
+  }
+}
+
+TEST(SensorNoise, ABiasWalksWithTheVarianceOfItsRate) {
+  // b(t_n) − b(0) is the sum of n − 1 steps σ_b·√(every·Ts)·N(0, 1): over 4000 seeded runs its
+  // variance is σ_b²·(n − 1)·every·Ts (the estimate's spread: √(2/4000) = 2.2 %), its mean 0.
+  SensorNoiseParameters p;
+  p.bias_walk.r = 0.01;  // rad/s/√s
+  p.rate_every = 2;
+  const double Ts = 0.01;
+  const int samples = 50;  // readings, 100 control periods
+  double sum = 0.0, sum2 = 0.0;
+  const int runs = 4000;
+  for (int seed = 0; seed < runs; ++seed) {
+    SensorNoise sensors(p, static_cast<std::uint64_t>(seed), Ts);
+    Measurement m;
+    for (int k = 0; k < 2 * samples; ++k)
+      m = sensors.measure(kTruth);
+    const double b = m.r - kTruth.r;
+    EXPECT_EQ(m.z, kTruth.z);  // the other quantities untouched
+    sum += b;
+    sum2 += b * b;
+  }
+  const double expected = 0.01 * 0.01 * (samples - 1) * 2 * Ts;
+  const double mean = sum / runs;
+  EXPECT_NEAR(sum2 / runs - mean * mean, expected, 0.08 * expected);
+  EXPECT_NEAR(mean, 0.0, 4.0 * std::sqrt(expected / runs));
+}
+
+TEST(SensorNoise, BiasesAndRatesLeaveTheNoiseRealizationAlone) {
+  // The walks draw from their own generators: the white noise of a quantity is the same with
+  // and without a walk on it (the difference is the walk alone, the same on every quantity).
+  SensorNoiseParameters white;
+  white.psi = 0.003;
+  SensorNoiseParameters walking = white;
+  walking.bias_walk.psi = 0.001;
+  walking.bias.z = 1.0;
+  SensorNoise a(white, 9), b(walking, 9);
+  const Measurement first_a = a.measure(kTruth), first_b = b.measure(kTruth);
+  EXPECT_EQ(first_a.psi, first_b.psi);  // the first reading: no walk yet
+  EXPECT_EQ(first_b.z, kTruth.z + 1.0);
+  double moved = 0.0;
+  for (int k = 0; k < 100; ++k)
+    moved = std::max(moved, std::abs(b.measure(kTruth).psi - a.measure(kTruth).psi));
+  EXPECT_GT(moved, 0.0);
+}
+
+TEST(SensorNoise, RejectsBadBiasesWalksAndRates) {
+  const auto rejects = [](SensorNoiseParameters p, const char* name) {
+    try {
+      const SensorNoise s(p, 1);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const afsmc::ParameterError& e) {
+      EXPECT_EQ(e.parameter(), name);
+    }
+  };
+  SensorNoiseParameters p;
+  p.bias.theta = std::nan("");
+  rejects(p, "theta_bias");
+  p = {};
+  p.bias_walk.q = -1e-3;
+  rejects(p, "q_bias_walk");
+  p = {};
+  p.depth_every = 0;
+  rejects(p, "depth_every");
 }
 
 Scenario disturbed_with(const char* depth, const char* heading) {
