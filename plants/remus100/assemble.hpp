@@ -116,44 +116,43 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
               });
   OceanCurrent current(current_model(c.current), seed);
   const SensorsConfig& n = c.sensors;
-  SensorNoise sensors =
-      renamed("sensors",
-              {{"z", "z_m"},
-               {"theta", "theta_deg"},
-               {"q", "q_deg_s"},
-               {"psi", "psi_deg"},
-               {"r", "r_deg_s"},
-               {"z_bias", "z_bias_m"},
-               {"theta_bias", "theta_bias_deg"},
-               {"q_bias", "q_bias_deg_s"},
-               {"psi_bias", "psi_bias_deg"},
-               {"r_bias", "r_bias_deg_s"},
-               {"z_bias_walk", "z_bias_walk_m_sqrt_s"},
-               {"theta_bias_walk", "theta_bias_walk_deg_sqrt_s"},
-               {"q_bias_walk", "q_bias_walk_deg_s_sqrt_s"},
-               {"psi_bias_walk", "psi_bias_walk_deg_sqrt_s"},
-               {"r_bias_walk", "r_bias_walk_deg_s_sqrt_s"},
-               {"depth_every", "depth_rate_hz"},
-               {"attitude_every", "attitude_rate_hz"},
-               {"rate_every", "rate_gyro_rate_hz"}},
-              [&] {
-                SensorNoiseParameters p;
-                p.z = n.z_m;
-                p.theta = deg2rad(n.theta_deg);
-                p.q = deg2rad(n.q_deg_s);
-                p.psi = deg2rad(n.psi_deg);
-                p.r = deg2rad(n.r_deg_s);
-                p.bias = {n.z_bias_m, deg2rad(n.theta_bias_deg), deg2rad(n.q_bias_deg_s),
-                          deg2rad(n.psi_bias_deg), deg2rad(n.r_bias_deg_s)};
-                p.bias_walk = {n.z_bias_walk_m_sqrt_s, deg2rad(n.theta_bias_walk_deg_sqrt_s),
-                               deg2rad(n.q_bias_walk_deg_s_sqrt_s),
-                               deg2rad(n.psi_bias_walk_deg_sqrt_s),
-                               deg2rad(n.r_bias_walk_deg_s_sqrt_s)};
-                p.depth_every = sensor_every(n.depth_rate_hz, Ts);
-                p.attitude_every = sensor_every(n.attitude_rate_hz, Ts);
-                p.rate_every = sensor_every(n.rate_gyro_rate_hz, Ts);
-                return SensorNoise(p, seed, Ts);
-              });
+  SensorNoise sensors = renamed(
+      "sensors",
+      {{"z", "z_m"},
+       {"theta", "theta_deg"},
+       {"q", "q_deg_s"},
+       {"psi", "psi_deg"},
+       {"r", "r_deg_s"},
+       {"z_bias", "z_bias_m"},
+       {"theta_bias", "theta_bias_deg"},
+       {"q_bias", "q_bias_deg_s"},
+       {"psi_bias", "psi_bias_deg"},
+       {"r_bias", "r_bias_deg_s"},
+       {"z_bias_walk", "z_bias_walk_m_sqrt_s"},
+       {"theta_bias_walk", "theta_bias_walk_deg_sqrt_s"},
+       {"q_bias_walk", "q_bias_walk_deg_s_sqrt_s"},
+       {"psi_bias_walk", "psi_bias_walk_deg_sqrt_s"},
+       {"r_bias_walk", "r_bias_walk_deg_s_sqrt_s"},
+       {"depth_every", "depth_rate_hz"},
+       {"attitude_every", "attitude_rate_hz"},
+       {"rate_every", "rate_gyro_rate_hz"}},
+      [&] {
+        SensorNoiseParameters p;
+        p.z = n.z_m;
+        p.theta = deg2rad(n.theta_deg);
+        p.q = deg2rad(n.q_deg_s);
+        p.psi = deg2rad(n.psi_deg);
+        p.r = deg2rad(n.r_deg_s);
+        p.bias = {n.z_bias_m, deg2rad(n.theta_bias_deg), deg2rad(n.q_bias_deg_s),
+                  deg2rad(n.psi_bias_deg), deg2rad(n.r_bias_deg_s)};
+        p.bias_walk = {n.z_bias_walk_m_sqrt_s, deg2rad(n.theta_bias_walk_deg_sqrt_s),
+                       deg2rad(n.q_bias_walk_deg_s_sqrt_s), deg2rad(n.psi_bias_walk_deg_sqrt_s),
+                       deg2rad(n.r_bias_walk_deg_s_sqrt_s)};
+        p.depth_every = sensor_every(n.depth_rate_hz, Ts);
+        p.attitude_every = sensor_every(n.attitude_rate_hz, Ts);
+        p.rate_every = sensor_every(n.rate_gyro_rate_hz, Ts);
+        return SensorNoise(p, seed, Ts);
+      });
   State x0;
   x0 << v.u0_mps, v.v0_mps, v.w0_mps, deg2rad(v.p0_deg_s), deg2rad(v.q0_deg_s), deg2rad(v.r0_deg_s),
       v.x0_m, v.y0_m, v.z0_m, deg2rad(v.phi0_deg), deg2rad(v.theta0_deg), deg2rad(v.psi0_deg);

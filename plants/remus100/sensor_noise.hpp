@@ -25,12 +25,12 @@ struct Measurement {
 //! depth z, the attitude θ and ψ (an AHRS), the rates q and r (gyros) — in control periods
 //! (1: every period; n: every n-th, the value held in between).
 struct SensorNoiseParameters {
-  double z = 0;      //!< noise [m]
-  double theta = 0;  //!< [rad]
-  double q = 0;      //!< [rad/s]
-  double psi = 0;    //!< [rad]
-  double r = 0;      //!< [rad/s]
-  Measurement bias{};       //!< b(0) of each quantity, in its unit
+  double z = 0;        //!< noise [m]
+  double theta = 0;    //!< [rad]
+  double q = 0;        //!< [rad/s]
+  double psi = 0;      //!< [rad]
+  double r = 0;        //!< [rad/s]
+  Measurement bias{};  //!< b(0) of each quantity, in its unit
   Measurement bias_walk{};  //!< σ_b ≥ 0 of b(t+Δ) = b(t) + σ_b·√Δ·N(0, 1), in its unit per √s
   int depth_every = 1;     //!< z sampled every n ≥ 1 control periods
   int attitude_every = 1;  //!< θ, ψ
