@@ -87,8 +87,7 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 //! The vehicle at its initial state, from `vehicle`, `current` and `sensors` (random processes
 //! seeded with `seed`).
 //! Ts: the control period [s] the sensors sample in.
-[[nodiscard]] inline Vehicle make_vehicle(const RemusConfig& c, std::uint64_t seed,
-                                          double Ts = 0.01) {
+[[nodiscard]] inline Vehicle make_vehicle(const RemusConfig& c, std::uint64_t seed, double Ts) {
   const VehicleConfig& v = c.vehicle;
   const Remus100Coefficients coefficients_ = coefficients(v);
   Remus100 dynamics = [&] {

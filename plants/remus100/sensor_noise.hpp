@@ -79,7 +79,8 @@ class SensorNoise {
   //! "sensors" in ASCII: separates this stream from the current's (which uses the seed itself).
   static constexpr std::uint64_t kStreamTag = 0x73656e736f727321ULL;
 
-  //! Ts: the control period [s], between two measure() calls. Throws ParameterError (see
+  //! Ts: the control period [s], between two measure() calls (default: the scenarios' default
+  //! simulation.control_period_s); it scales the bias walks only. Throws ParameterError (see
   //! SensorNoiseParameters::validate; "Ts" when it is not > 0).
   SensorNoise(const SensorNoiseParameters& p, std::uint64_t seed, double Ts = 0.01)
       : sigma_(p.as_array()),

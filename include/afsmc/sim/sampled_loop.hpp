@@ -121,7 +121,8 @@ class SampledLoop {
         x_(plant_.initial_state()),
         metrics_(make_metrics()),
         spectra_(make_spectra()) {
-    pending_.fill(initial_command());
+    initial_command_ = initial_command();
+    pending_.fill(initial_command_);
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c) {
         sliding_specs_[c] = autopilot_.sliding_spec(c);
@@ -303,7 +304,7 @@ class SampledLoop {
   }
 
   // The command that holds the actuators where they start: their initial positions.
-  [[nodiscard]] typename P::Command initial_command() {
+  [[nodiscard]] typename P::Command initial_command() const {
     typename P::Command u{};
     if constexpr (std::is_arithmetic_v<typename P::Command>) {
       u = plant_.actuator(0);
@@ -311,7 +312,6 @@ class SampledLoop {
       for (std::size_t c = 0; c < C; ++c)
         u(static_cast<Eigen::Index>(c)) = plant_.actuator(c);
     }
-    initial_command_ = u;
     return u;
   }
 
