@@ -1,8 +1,7 @@
 // The simulator and campaigns, end to end (docs/performance.md has the measured figures):
-//   - one full SampledLoop<plants::remus100::Vehicle, plants::remus100::Autopilot>::step() (plant
-//   RK4, both
-//     controllers, fins, current, sensors,
-//     metrics, logging) at h = Ts = 0.01 s on the shipped scenarios — target ≤ 0.7 µs;
+//   - one full plants::remus100::RemusLoop::step() (plant RK4, both controllers, fins, current,
+//     sensors, navigation filter, metrics, logging) at h = Ts = 0.01 s on the shipped scenarios
+//     — target ≤ 0.7 µs;
 //   - the whole paper-disturbed run (200 s, assembled and flown) as simulated seconds per wall
 //     second — target ≥ 10 000× real time;
 //   - campaign throughput (runs/s) of paper-disturbed on 1 and 2 threads — target speed-up ≥ 1.8×;
@@ -30,8 +29,9 @@ std::filesystem::path scenario_path(const char* name) {
   return std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / name;
 }
 
-void BM_SimulationStep(benchmark::State& bench, const char* scenario) {
-  const afsmc::Scenario s = afsmc::io::load_scenario(scenario_path(scenario));
+void BM_SimulationStep(benchmark::State& bench, const char* scenario,
+                       std::vector<std::string> sets = {}) {
+  const afsmc::Scenario s = afsmc::io::load_scenario(scenario_path(scenario), sets);
   auto sim =
       std::make_unique<afsmc::plants::remus100::RemusLoop>(afsmc::plants::remus100::make_loop(
           s.config_of<afsmc::plants::remus100::Remus100Plant>(), s.simulation));
@@ -49,6 +49,12 @@ void BM_SimulationStep(benchmark::State& bench, const char* scenario) {
 BENCHMARK_CAPTURE(BM_SimulationStep, paper_disturbed, "paper-disturbed.toml");
 BENCHMARK_CAPTURE(BM_SimulationStep, paper_nominal, "paper-nominal.toml");
 BENCHMARK_CAPTURE(BM_SimulationStep, robust_disturbed, "robust-disturbed.toml");
+// The navigation stage's cost: noisy sensors through the Kalman filters, and raw.
+BENCHMARK_CAPTURE(BM_SimulationStep, noisy_sensors_kalman, "noisy-sensors.toml");
+BENCHMARK_CAPTURE(BM_SimulationStep, noisy_sensors_complementary, "noisy-sensors.toml",
+                  {"estimator.kind=complementary"});
+BENCHMARK_CAPTURE(BM_SimulationStep, noisy_sensors_raw, "noisy-sensors.toml",
+                  {"estimator.kind=pass_through"});
 
 // One control period of a benchmark plant (docs/plants.md) through the plant-agnostic Run: the
 // chain surface on nested duals, the law, the plant's RK4 substeps (10 at step_s = 0.001 s for

@@ -12,6 +12,7 @@
 #include "afsmc/sim/sampled_loop.hpp"
 #include "plants/remus100/autopilot.hpp"
 #include "plants/remus100/config.hpp"
+#include "plants/remus100/navigation_filter.hpp"
 #include "plants/remus100/remus100_parameters.hpp"
 #include "plants/remus100/vehicle.hpp"
 
@@ -21,7 +22,7 @@
 //! "vehicle.coefficients.Zuuds", "current.mu0").
 namespace afsmc::plants::remus100 {
 
-using RemusLoop = sim::SampledLoop<Vehicle, Autopilot>;
+using RemusLoop = sim::SampledLoop<Vehicle, Autopilot, NavigationFilter>;
 
 namespace detail {
 
@@ -198,11 +199,25 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
                   [&] { return to_signal(c.heading.reference, kHeadingUnits); })};
 }
 
+//! The navigation stage of [estimator], on the nominal models and the [sensors] rates at the
+//! control period Ts.
+[[nodiscard]] inline NavigationFilter make_navigation(const RemusConfig& c, double Ts) {
+  const SensorsConfig& n = c.sensors;
+  const int depth = sensor_every(n.depth_rate_hz, Ts),
+            attitude = sensor_every(n.attitude_rate_hz, Ts),
+            rate = sensor_every(n.rate_gyro_rate_hz, Ts);
+  return renamed(
+      "estimator", {{"u0", "=depth.surface_u0_mps"}, {"nomoto", "=vehicle.coefficients"}}, [&] {
+        return NavigationFilter(c.estimator, coefficients(c.vehicle), c.depth.surface_u0_mps,
+                                {depth, attitude, rate, attitude, rate}, Ts);
+      });
+}
+
 //! The whole run, ready to fly.
 [[nodiscard]] inline RemusLoop make_loop(const RemusConfig& c, const sim::SimulationConfig& s) {
   const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
   return {make_vehicle(c, static_cast<std::uint64_t>(s.seed), s.control_period_s),
-          make_autopilot(c), references(c), timing};
+          make_autopilot(c), references(c), timing, make_navigation(c, s.control_period_s)};
 }
 
 //! The run: the loop, judged by the [acceptance] table. Throws ParameterError naming the key at
@@ -210,7 +225,7 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 [[nodiscard]] inline std::unique_ptr<sim::Run> make_run(const RemusConfig& c,
                                                         const sim::SimulationConfig& s) {
   const AcceptanceConfig& a = c.acceptance;
-  return std::make_unique<sim::LoopRun<Vehicle, Autopilot>>(
+  return std::make_unique<sim::LoopRun<Vehicle, Autopilot, NavigationFilter>>(
       make_loop(c, s),
       sim::AcceptanceSpec{
           {a.depth_tolerance_m, a.heading_tolerance_deg}, a.settle_s, a.hold_s, {}});

@@ -14,6 +14,7 @@
 #include "afsmc/schema/schema.hpp"
 #include "plants/remus100/channel_names.hpp"
 #include "plants/remus100/fin_servo_parameters.hpp"
+#include "plants/remus100/navigation_config.hpp"
 #include "plants/remus100/remus100_coefficients.hpp"
 
 //! The REMUS 100 application as a scenario states it: the vehicle, the current, the sensors, the
@@ -357,6 +358,7 @@ struct RemusConfig {
   DepthConfig depth;
   HeadingConfig heading;
   AcceptanceConfig acceptance;
+  NavigationConfig estimator{};
 
   bool operator==(const RemusConfig&) const = default;
 };
@@ -368,6 +370,8 @@ inline void describe(schema::Visitor& v, RemusConfig& c) {
           [&](schema::Visitor& t) { describe(t, c.current); });
   v.table("sensors", "measurement noise of the autopilots' inputs",
           [&](schema::Visitor& t) { describe(t, c.sensors); });
+  v.table("estimator", "the navigation stage between the sensors and the autopilots",
+          [&](schema::Visitor& t) { describe(t, c.estimator); });
   v.table(kChannelNames[kDepthChannel], "the depth channel: reference, surface Eq. (80), law",
           [&](schema::Visitor& t) { describe(t, c.depth); });
   v.table(kChannelNames[kHeadingChannel], "the heading channel: reference, surface Eq. (86), law",

@@ -19,6 +19,10 @@ for law in afsmc smc pid integral_smc fixed; do
 done
 flies "$afsmc" run "$src/scenarios/robust-disturbed.toml" "${short[@]}" --out run-robust > /dev/null ||
   fail "robust run"
+for kind in complementary kalman; do
+  flies "$afsmc" run "$src/scenarios/noisy-sensors.toml" "${short[@]}" --set estimator.kind=$kind \
+    --out "run-$kind" > /dev/null || fail "run with the $kind filter"
+done
 flies "$afsmc" compare "$scenario" --controllers afsmc,smc "${short[@]}" --out compare > /dev/null ||
   fail "compare"
 "$afsmc" campaign "$scenario" --runs 3 --threads 1 "${short[@]}" --out campaign \

@@ -97,6 +97,14 @@ INSTANTIATE_TEST_SUITE_P(
              {"depth.controller=integral_smc", "heading.controller=integral_smc"}},
         Case{"fixed", "paper-disturbed.toml", {"depth.controller=fixed"}},
         Case{"sensor_noise", "robust-disturbed.toml", {"sensors.z_m=0.05", "sensors.psi_deg=0.5"}},
+        // the navigation filters, on sensors sampled at their own rates
+        Case{"kalman",
+             "robust-disturbed.toml",
+             {"estimator.kind=kalman", "sensors.z_m=0.02", "sensors.depth_rate_hz=10"}},
+        Case{
+            "complementary",
+            "robust-disturbed.toml",
+            {"estimator.kind=complementary", "sensors.r_deg_s=0.2", "sensors.attitude_rate_hz=20"}},
         // a computation delay, deadband and quantization of the fins, a rate limit
         Case{"autopilot_20hz", "autopilot-20hz.toml", {}},
         Case{"delay_within_a_period",

@@ -89,10 +89,10 @@ class Run {
 };
 
 //! A SampledLoop as a Run.
-template <Plant P, Autopilot<P> A>
+template <Plant P, Autopilot<P> A, Estimator<P> E = PassThroughEstimator<P>>
 class LoopRun final : public Run {
  public:
-  LoopRun(SampledLoop<P, A> loop, AcceptanceSpec acceptance)
+  LoopRun(SampledLoop<P, A, E> loop, AcceptanceSpec acceptance)
       : loop_(std::move(loop)), acceptance_(make_monitor(loop_, std::move(acceptance))) {
     loop_.plant().columns(plant_columns_);
     loop_.plant().disturbance_columns(disturbance_columns_);
@@ -162,10 +162,10 @@ class LoopRun final : public Run {
   }
   [[nodiscard]] Acceptance acceptance() const override { return acceptance_.result(); }
 
-  [[nodiscard]] const SampledLoop<P, A>& loop() const noexcept { return loop_; }
+  [[nodiscard]] const SampledLoop<P, A, E>& loop() const noexcept { return loop_; }
 
  private:
-  static AcceptanceMonitor make_monitor(const SampledLoop<P, A>& loop, AcceptanceSpec spec) {
+  static AcceptanceMonitor make_monitor(const SampledLoop<P, A, E>& loop, AcceptanceSpec spec) {
     std::vector<ChannelSpec> channels;
     std::vector<std::vector<TimeInterval>> stretches;
     for (std::size_t c = 0; c < P::channel_count; ++c) {
@@ -179,7 +179,7 @@ class LoopRun final : public Run {
     return {std::move(channels), std::move(stretches), std::move(spec), std::move(plant_columns)};
   }
 
-  SampledLoop<P, A> loop_;
+  SampledLoop<P, A, E> loop_;
   AcceptanceMonitor acceptance_;
   std::vector<std::string> plant_columns_;
   std::vector<std::string> disturbance_columns_;

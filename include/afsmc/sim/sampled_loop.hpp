@@ -21,6 +21,7 @@
 #include "afsmc/report_sink.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
 #include "afsmc/sim/channel_spec.hpp"
+#include "afsmc/sim/estimator.hpp"
 #include "afsmc/sim/loop_timing.hpp"
 #include "afsmc/sim/row_sink.hpp"
 #include "afsmc/sim/run_status.hpp"
@@ -91,21 +92,23 @@ concept SlidingAutopilot = requires(const A& a, std::size_t c) {
 };
 
 //! The sampled-data loop, written once for every plant (docs/architecture.md). Every control
-//! period Ts, at t_k = k·Ts: the references are evaluated, the plant is measured, the autopilot
-//! computes the command, the channels' metrics and actuator spectra are updated with the true
-//! outputs and the actual actuators, and (every log period) a row is logged: t, the plant's
-//! columns, the references, the autopilot's columns. The command is then held (ZOH) over [t_k, t_k
-//! + Ts) while the plant is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators and
-//! disturbances advancing every h. After the last step t_N = duration the final sample is logged
-//! and the run finishes; a non-finite state, command or logged value (a row with one is not
-//! written: the log ends at the last finite row), or the plant's own divergence check, stops it.
+//! period Ts, at t_k = k·Ts: the references are evaluated, the plant is measured, the estimator
+//! turns the measurement (and the actuators' positions) into the estimate the autopilot computes
+//! the command from, the channels' metrics and actuator spectra are updated with the true outputs
+//! and the actual actuators, and (every log period) a row is logged: t, the plant's columns, the
+//! references, the autopilot's columns, the estimator's. The command is then held (ZOH) over
+//! [t_k, t_k + Ts) while the plant is integrated by RK4 (Boost.Odeint) at h = Ts/n, the actuators
+//! and disturbances advancing every h. After the last step t_N = duration the final sample is
+//! logged and the run finishes; a non-finite state, command or logged value (a row with one is
+//! not written: the log ends at the last finite row), or the plant's own divergence check, stops
+//! it.
 //! With a computation delay D (LoopTiming::delay_steps plant steps), the command computed at t_k
 //! reaches the actuators at t_k + D and holds until the next one arrives; before the first one
 //! arrives, the actuators are commanded to where they start (the plant's initial actuator).
 //! Logged rows go to the sinks attached (attach, record): the loop itself keeps no log, so its
 //! memory does not grow with the run. step() allocates nothing (but for the reason of a
 //! divergence).
-template <Plant P, Autopilot<P> A>
+template <Plant P, Autopilot<P> A, Estimator<P> E = PassThroughEstimator<P>>
 class SampledLoop {
  public:
   static constexpr std::size_t C = P::channel_count;
@@ -113,15 +116,17 @@ class SampledLoop {
   using References = std::array<ReferenceSignal, C>;
 
   //! Throws ParameterError for channel metrics it cannot set up.
-  SampledLoop(P plant, A autopilot, References references, const LoopTiming& timing)
+  SampledLoop(P plant, A autopilot, References references, const LoopTiming& timing,
+              E estimator = E{})
       : plant_(std::move(plant)),
         autopilot_(std::move(autopilot)),
+        estimator_(std::move(estimator)),
         references_(std::move(references)),
         timing_(timing),
         x_(plant_.initial_state()),
         metrics_(make_metrics()),
         spectra_(make_spectra()) {
-    initial_command_ = initial_command();
+    initial_command_ = actuators();
     pending_.fill(initial_command_);
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c) {
@@ -133,6 +138,7 @@ class SampledLoop {
     for (std::size_t c = 0; c < C; ++c)
       names_.push_back(plant_.channel(c).reference);
     autopilot_.columns(names_);
+    estimator_.columns(names_);
     row_.assign(names_.size(), 0.0);
   }
 
@@ -164,7 +170,8 @@ class SampledLoop {
     spectra_on_ = on;
   }
 
-  //! The column names of a logged row: t, the plant's, the references, the autopilot's.
+  //! The column names of a logged row: t, the plant's, the references, the autopilot's, the
+  //! estimator's.
   [[nodiscard]] std::span<const std::string> columns() const noexcept { return names_; }
   //! The most rows a run logs (every log period and the final sample).
   [[nodiscard]] std::size_t max_rows() const noexcept {
@@ -180,8 +187,8 @@ class SampledLoop {
     std::array<ReferenceSample, C> r;
     for (std::size_t c = 0; c < C; ++c)
       r[c] = sample(references_[c], t);
-    const auto measured = plant_.measure(x_);
-    const auto command = autopilot_.step(t, measured, r, timing_.Ts);
+    const auto estimate = estimator_.estimate(plant_.measure(x_), actuators());
+    const auto command = autopilot_.step(t, estimate, r, timing_.Ts);
     if (!all_finite(command)) return stop(t, non_finite_command(command));
     if (k_ % timing_.log_every == 0 || k_ == timing_.steps) {
       // A non-finite value is never data: the run ends at the last finite row.
@@ -233,6 +240,7 @@ class SampledLoop {
   [[nodiscard]] const State& state() const noexcept { return x_; }
   [[nodiscard]] const P& plant() const noexcept { return plant_; }
   [[nodiscard]] const A& autopilot() const noexcept { return autopilot_; }
+  [[nodiscard]] const E& estimator() const noexcept { return estimator_; }
   [[nodiscard]] const References& references() const noexcept { return references_; }
   [[nodiscard]] const LoopTiming& timing() const noexcept { return timing_; }
   [[nodiscard]] ChannelMetricsResult metrics(std::size_t c) const noexcept {
@@ -286,6 +294,7 @@ class SampledLoop {
     for (std::size_t c = 0; c < C; ++c)
       *row++ = r[c].value;
     autopilot_.log(row);
+    estimator_.log(row);
     for (std::size_t i = 0; i < row_.size(); ++i)
       if (!std::isfinite(row_[i])) return names_[i].c_str();
     for (RowSink* sink : sinks_)
@@ -303,8 +312,9 @@ class SampledLoop {
     return pending_[static_cast<std::size_t>((n / timing_.substeps) % kPending)];
   }
 
-  // The command that holds the actuators where they start: their initial positions.
-  [[nodiscard]] typename P::Command initial_command() const {
+  // The actuators' positions now, as a command (the one that holds them where they are: before
+  // the first step, the initial command).
+  [[nodiscard]] typename P::Command actuators() const noexcept {
     typename P::Command u{};
     if constexpr (std::is_arithmetic_v<typename P::Command>) {
       u = plant_.actuator(0);
@@ -351,6 +361,7 @@ class SampledLoop {
 
   P plant_;
   A autopilot_;
+  E estimator_;
   References references_;
   LoopTiming timing_;
   State x_;
