@@ -159,8 +159,9 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
   return {dynamics, fins, current, sensors, x0};
 }
 
-//! The depth and heading autopilot, on the nominal coefficients (fin factor 1).
-[[nodiscard]] inline Autopilot make_autopilot(const RemusConfig& c) {
+//! The depth and heading autopilot, on the nominal coefficients (fin factor 1), at the control
+//! period Ts.
+[[nodiscard]] inline Autopilot make_autopilot(const RemusConfig& c, double Ts) {
   const Remus100Coefficients nominal = coefficients(c.vehicle);
   const double limit = deg2rad(c.vehicle.fin_limit_deg);
   // A law's actuator limit is the fin limit; the nominal models' u0 is the surface's.
@@ -189,7 +190,21 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
                   throw;
                 }
               });
-  return {std::move(depth), std::move(heading)};
+  if (c.servo_model.time_constant_s == 0.0) return {std::move(depth), std::move(heading)};
+  const ServoModelConfig& m = c.servo_model;
+  const ServoCompensatorParameters servo =
+      renamed("servo_model",
+              {{"time_constant", "time_constant_s"},
+               {"filter_frequency", "filter_frequency_rad_s"},
+               {"tracking_gain", "tracking_gain_per_s"},
+               {"limit", "=vehicle.fin_limit_deg"}},
+              [&] {
+                const ServoCompensatorParameters p{m.time_constant_s, m.filter_frequency_rad_s,
+                                                   m.tracking_gain_per_s, limit};
+                p.validate();
+                return p;
+              });
+  return {std::move(depth), std::move(heading), servo, Ts};
 }
 
 //! The depth and heading references as signals (SI, radians).
@@ -217,7 +232,8 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 [[nodiscard]] inline RemusLoop make_loop(const RemusConfig& c, const sim::SimulationConfig& s) {
   const sim::LoopTiming timing = renamed("simulation", {}, [&] { return sim::LoopTiming::of(s); });
   return {make_vehicle(c, static_cast<std::uint64_t>(s.seed), s.control_period_s),
-          make_autopilot(c), references(c), timing, make_navigation(c, s.control_period_s)};
+          make_autopilot(c, s.control_period_s), references(c), timing,
+          make_navigation(c, s.control_period_s)};
 }
 
 //! The run: the loop, judged by the [acceptance] table. Throws ParameterError naming the key at

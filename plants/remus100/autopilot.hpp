@@ -1,10 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "afsmc/control/servo_compensator.hpp"
 #include "plants/remus100/depth_channel.hpp"
 #include "plants/remus100/heading_channel.hpp"
 #include "plants/remus100/vehicle.hpp"
@@ -12,26 +14,47 @@
 namespace afsmc::plants::remus100 {
 
 //! The REMUS depth and heading autopilot (a sim::Autopilot of Vehicle): the two channels run
-//! independently each control period, on the same measurement.
+//! independently each control period, on the same measurement. With a servo model, each
+//! channel's law output δ* is carried through the servo by a ServoCompensator (its command from
+//! δ* and the fin's encoder).
 class Autopilot {
  public:
+  //! The laws' outputs are the fins' commands (ideal fins assumed).
   Autopilot(DepthChannel depth, HeadingChannel heading)
       : depth_(std::move(depth)), heading_(std::move(heading)) {}
+  //! Through the servo model `servo` at the control period Ts [s].
+  Autopilot(DepthChannel depth, HeadingChannel heading, const ServoCompensatorParameters& servo,
+            double Ts)
+      : depth_(std::move(depth)),
+        heading_(std::move(heading)),
+        stern_(std::in_place, servo, Ts),
+        rudder_(std::in_place, servo, Ts) {}
 
   FinVector step(double /*t*/, const Measurement& m, std::span<const ReferenceSample> r,
                  double Ts) noexcept {
     const LawOutput d = depth_.step(m, r[Vehicle::depth], Ts);
     const LawOutput h = heading_.step(m, r[Vehicle::heading], Ts);
-    return {d.u, h.u};
+    star_ = {d.u, h.u};
+    if (!stern_) return star_;
+    return {stern_->step(d.u, m.delta_s), rudder_->step(h.u, m.delta_r)};
   }
 
   void columns(std::vector<std::string>& names) const {
     depth_.columns(names);
     heading_.columns(names);
+    if (stern_)
+      for (const char* n : {"delta_s_star", "delta_r_star", "delta_s_filtered", "delta_r_filtered"})
+        names.emplace_back(n);
   }
   void log(double*& row) const noexcept {
     depth_.log(row);
     heading_.log(row);
+    if (stern_) {
+      *row++ = star_[FinIndex::stern];
+      *row++ = star_[FinIndex::rudder];
+      *row++ = stern_->filtered();
+      *row++ = rudder_->filtered();
+    }
   }
   void report(std::size_t channel, ReportSink& sink) const {
     if (channel == Vehicle::depth)
@@ -59,6 +82,8 @@ class Autopilot {
  private:
   DepthChannel depth_;
   HeadingChannel heading_;
+  std::optional<ServoCompensator> stern_, rudder_;
+  FinVector star_ = FinVector::Zero();  // the laws' outputs δ* at the last step
 };
 
 static_assert(sim::Autopilot<Autopilot, Vehicle>);

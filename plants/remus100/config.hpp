@@ -350,6 +350,29 @@ inline void describe(schema::Visitor& v, AcceptanceConfig& a) {
   schema::describe_acceptance_window(v, a.settle_s, a.hold_s);
 }
 
+//! [servo_model]: what the autopilot assumes of the fin servos, to carry its design through them
+//! (docs/control.md, "Through the servo"). Off unless time_constant_s > 0.
+struct ServoModelConfig {
+  double time_constant_s = 0.0;
+  double filter_frequency_rad_s = 40.0;
+  double tracking_gain_per_s = 1.0;
+
+  bool operator==(const ServoModelConfig&) const = default;
+};
+
+inline void describe(schema::Visitor& v, ServoModelConfig& c) {
+  v.number("time_constant_s", c.time_constant_s,
+           {"s", schema::kNonNegative,
+            "T of the servo model T*delta' = delta_c - delta the autopilot designs through; 0 = "
+            "it assumes ideal fins (the laws' output is the command)"});
+  v.number("filter_frequency_rad_s", c.filter_frequency_rad_s,
+           {"rad/s", schema::kPositive,
+            "natural frequency of the critically damped command filter on the laws' output"});
+  v.number("tracking_gain_per_s", c.tracking_gain_per_s,
+           {"1/s", schema::kPositive,
+            "k_delta: the servo's position error to the filtered command decays at this rate"});
+}
+
 //! Everything a REMUS 100 run needs beyond the simulation's timing.
 struct RemusConfig {
   VehicleConfig vehicle;
@@ -359,6 +382,7 @@ struct RemusConfig {
   HeadingConfig heading;
   AcceptanceConfig acceptance;
   NavigationConfig estimator{};
+  ServoModelConfig servo_model{};
 
   bool operator==(const RemusConfig&) const = default;
 };
@@ -372,6 +396,8 @@ inline void describe(schema::Visitor& v, RemusConfig& c) {
           [&](schema::Visitor& t) { describe(t, c.sensors); });
   v.table("estimator", "the navigation stage between the sensors and the autopilots",
           [&](schema::Visitor& t) { describe(t, c.estimator); });
+  v.table("servo_model", "what the autopilot assumes of the fin servos",
+          [&](schema::Visitor& t) { describe(t, c.servo_model); });
   v.table(kChannelNames[kDepthChannel], "the depth channel: reference, surface Eq. (80), law",
           [&](schema::Visitor& t) { describe(t, c.depth); });
   v.table(kChannelNames[kHeadingChannel], "the heading channel: reference, surface Eq. (86), law",

@@ -9,11 +9,11 @@
 #include "afsmc/estimation/linear_kalman_filter.hpp"
 #include "afsmc/math/angle.hpp"
 #include "afsmc/parameter_error.hpp"
-#include "plants/remus100/fin_servo_parameters.hpp"
 #include "plants/remus100/navigation_config.hpp"
 #include "plants/remus100/nomoto_model.hpp"
 #include "plants/remus100/reduced_pitch_model.hpp"
 #include "plants/remus100/reduced_yaw_model.hpp"
+#include "plants/remus100/remus100.hpp"
 #include "plants/remus100/remus100_coefficients.hpp"
 #include "plants/remus100/sensor_noise.hpp"
 
@@ -73,6 +73,8 @@ class NavigationFilter {
         break;
     }
     ++period_;
+    estimate_.delta_s = m.delta_s;  // the encoders: read, not estimated
+    estimate_.delta_r = m.delta_r;
     return estimate_;
   }
 

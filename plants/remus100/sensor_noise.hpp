@@ -11,12 +11,15 @@ namespace afsmc::plants::remus100 {
 
 //! What the autopilots measure at each control period (SI units, radians).
 struct Measurement {
-  double z = 0;      //!< depth [m], positive down
-  double theta = 0;  //!< pitch θ [rad]
-  double q = 0;      //!< pitch rate [rad/s]
-  double psi = 0;    //!< heading ψ [rad]
-  double r = 0;      //!< yaw rate [rad/s]
+  double z = 0;        //!< depth [m], positive down
+  double theta = 0;    //!< pitch θ [rad]
+  double q = 0;        //!< pitch rate [rad/s]
+  double psi = 0;      //!< heading ψ [rad]
+  double r = 0;        //!< yaw rate [rad/s]
+  double delta_s = 0;  //!< stern-plane position, its servo's encoder [rad] (no sensor noise)
+  double delta_r = 0;  //!< rudder position [rad]
 
+  //! The quantities the sensors read (z, θ, q, ψ, r).
   [[nodiscard]] std::array<double, 5> as_array() const noexcept { return {z, theta, q, psi, r}; }
 };
 

@@ -66,9 +66,13 @@ class Vehicle {
     dx = dynamics_.derivative(x, in.delta, in.current);
   }
 
+  //! The sensors' readings and the fins' positions.
   [[nodiscard]] Measurement measure(const State& x) noexcept {
-    return sensors_.measure({x[StateIndex::z], x[StateIndex::theta], x[StateIndex::q],
-                             x[StateIndex::psi], x[StateIndex::r]});
+    Measurement m = sensors_.measure({x[StateIndex::z], x[StateIndex::theta], x[StateIndex::q],
+                                      x[StateIndex::psi], x[StateIndex::r]});
+    m.delta_s = fins_.actual()[FinIndex::stern];
+    m.delta_r = fins_.actual()[FinIndex::rudder];
+    return m;
   }
 
   [[nodiscard]] const sim::ChannelSpec& channel(std::size_t c) const { return channels_[c]; }

@@ -108,10 +108,10 @@ add_test(NAME scripts.benchmark_sweeps
 # sanitizers they would take minutes; their code — sweep and its paired statistics, tune,
 # campaign — is under the sanitizers in cli.sweep, cli.tune and the study tests).
 if(NOT AFSMC_SANITIZE)
-  # The REMUS study of docs/results.md runs and tabulates its 10 rows (5 maps × 2 laws) under a
+  # The REMUS study of docs/results.md runs and tabulates its 16 rows (8 maps × 2 laws) under a
   # header (2 realizations per point here; the docs' table has 20).
   add_test(NAME scripts.remus_study
-           COMMAND bash -c "AFSMC_STUDY_REALIZATIONS=2 bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 11 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
+           COMMAND bash -c "AFSMC_STUDY_REALIZATIONS=2 bash ${PROJECT_SOURCE_DIR}/scripts/remus-study.sh ${CMAKE_CURRENT_BINARY_DIR}/remus-study > /dev/null && test $(grep -c '^| ' ${CMAKE_CURRENT_BINARY_DIR}/remus-study/study.md) -eq 17 && test $(wc -l < ${CMAKE_CURRENT_BINARY_DIR}/remus-study/robust-lag0/grid.csv) -eq 161")
   # The equal-care tuning of docs/plants.md runs: 6 tunings (3 plants × 2 laws), each a summary.
   add_test(NAME scripts.benchmark_tuning
            COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/benchmark-tuning && bash ${PROJECT_SOURCE_DIR}/scripts/benchmark-tuning.sh $d > /dev/null && test $(grep -c '^| tuned |' $d/tuning.md) -eq 6 && test -s $d/tora-smc/tuned.toml")

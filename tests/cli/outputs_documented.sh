@@ -23,6 +23,8 @@ for kind in complementary kalman; do
   flies "$afsmc" run "$src/scenarios/noisy-sensors.toml" "${short[@]}" --set estimator.kind=$kind \
     --out "run-$kind" > /dev/null || fail "run with the $kind filter"
 done
+flies "$afsmc" run "$src/scenarios/servo-aware.toml" "${short[@]}" --out run-servo-aware > /dev/null ||
+  fail "run with a servo model"
 flies "$afsmc" compare "$scenario" --controllers afsmc,smc "${short[@]}" --out compare > /dev/null ||
   fail "compare"
 "$afsmc" campaign "$scenario" --runs 3 --threads 1 "${short[@]}" --out campaign \
