@@ -197,10 +197,12 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
               {{"time_constant", "time_constant_s"},
                {"filter_frequency", "filter_frequency_rad_s"},
                {"tracking_gain", "tracking_gain_per_s"},
-               {"limit", "=vehicle.fin_limit_deg"}},
+               {"limit", "=vehicle.fin_limit_deg"},
+               {"rate_limit", "rate_limit_deg_s"}},
               [&] {
                 const ServoCompensatorParameters p{m.time_constant_s, m.filter_frequency_rad_s,
-                                                   m.tracking_gain_per_s, limit};
+                                                   m.tracking_gain_per_s, limit,
+                                                   deg2rad(m.rate_limit_deg_s)};
                 p.validate();
                 return p;
               });

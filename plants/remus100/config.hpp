@@ -356,6 +356,7 @@ struct ServoModelConfig {
   double time_constant_s = 0.0;
   double filter_frequency_rad_s = 40.0;
   double tracking_gain_per_s = 1.0;
+  double rate_limit_deg_s = 0.0;
 
   bool operator==(const ServoModelConfig&) const = default;
 };
@@ -371,6 +372,9 @@ inline void describe(schema::Visitor& v, ServoModelConfig& c) {
   v.number("tracking_gain_per_s", c.tracking_gain_per_s,
            {"1/s", schema::kPositive,
             "k_delta: the servo's position error to the filtered command decays at this rate"});
+  v.number("rate_limit_deg_s", c.rate_limit_deg_s,
+           {"deg/s", schema::kNonNegative,
+            "rate limit of the command filter (what the autopilot asks of the servo); 0 = none"});
 }
 
 //! Everything a REMUS 100 run needs beyond the simulation's timing.

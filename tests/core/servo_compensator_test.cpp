@@ -1,10 +1,11 @@
 // ServoCompensator: the command filter's response in closed form, the servo driven onto the
-// filtered virtual control (a ramp followed without the servo's lag), the magnitude limit and
-// bad parameters named.
+// filtered virtual control (a ramp followed without the servo's lag), the magnitude and rate
+// limits and bad parameters named.
 #include "afsmc/control/servo_compensator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -65,6 +66,34 @@ TEST(ServoCompensator, TheFilteredCommandStaysWithinTheLimit) {
   EXPECT_EQ(c.filtered_rate(), 0.0);
 }
 
+TEST(ServoCompensator, TheRateLimitBoundsTheFilteredRateAndStillReachesTheTarget) {
+  const double R = 0.1, w = 40.0, Ts = 0.01;  // 0.1 rad/s; a step of 0.2 rad takes ≈ 2 s
+  ServoCompensator c({1.0, w, 1.0, 1.0, R}, Ts);
+  double previous = 0.0, peak = 0.0;
+  bool relaxed = false;
+  for (int k = 0; k < 400; ++k) {
+    (void)c.step(0.2, 0.0);
+    // Rate-saturated, ẋ_f relaxes to R at 2·ω_f from below: never beyond it.
+    EXPECT_LE(c.filtered_rate(), R + 1e-12) << k;
+    EXPECT_GE(c.filtered(), previous - 1e-12) << k;    // monotonic to the target…
+    EXPECT_LE(c.filtered(), 0.2 * (1.0 + 1e-6)) << k;  // …which it does not pass
+    peak = std::max(peak, c.filtered_rate());
+    if (k == 50) relaxed = std::abs(c.filtered_rate() - R) < 1e-9;  // at 0.5 s: at R
+    previous = c.filtered();
+  }
+  EXPECT_TRUE(relaxed);
+  EXPECT_NEAR(peak, R, 1e-9);
+  EXPECT_NEAR(c.filtered(), 0.2, 1e-6);  // there after 4 s
+  // Unlimited, the same step's peak rate is ω_f·0.2/e ≈ 2.9 rad/s.
+  ServoCompensator fast({1.0, w, 1.0, 1.0}, Ts);
+  double fast_peak = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    (void)fast.step(0.2, 0.0);
+    fast_peak = std::max(fast_peak, fast.filtered_rate());
+  }
+  EXPECT_GT(fast_peak, 2.5);
+}
+
 TEST(ServoCompensator, RejectsBadParametersNamingThem) {
   const auto rejects = [](ServoCompensatorParameters p, const char* name) {
     try {
@@ -78,6 +107,7 @@ TEST(ServoCompensator, RejectsBadParametersNamingThem) {
   rejects({1.0, -1.0, 1.0, 0.2}, "filter_frequency");
   rejects({1.0, 40.0, std::nan(""), 0.2}, "tracking_gain");
   rejects({1.0, 40.0, 1.0, 0.0}, "limit");
+  rejects({1.0, 40.0, 1.0, 0.2, -1.0}, "rate_limit");
   EXPECT_THROW(ServoCompensator({1.0, 40.0, 1.0, 0.2}, 0.0), afsmc::ParameterError);
 }
 

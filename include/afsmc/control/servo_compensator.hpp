@@ -17,6 +17,7 @@ struct ServoCompensatorParameters {
   double filter_frequency = 40.0;  //!< ω_f > 0 of the command filter [rad/s]
   double tracking_gain = 1.0;      //!< k_δ > 0 [1/s]
   double limit = 0.0;              //!< |δ| ≤ this > 0: the filter's magnitude limit [rad]
+  double rate_limit = 0.0;         //!< the filter's rate limit R ≥ 0 [rad/s]; 0 = none
 
   //! Throws ParameterError naming the offending parameter.
   void validate() const {
@@ -25,23 +26,27 @@ struct ServoCompensatorParameters {
             "must be > 0");
     require(tracking_gain > 0.0 && std::isfinite(tracking_gain), "tracking_gain", "must be > 0");
     require(limit > 0.0, "limit", "must be > 0");
+    require(rate_limit >= 0.0 && std::isfinite(rate_limit), "rate_limit", "must be >= 0");
   }
 };
 
 //! Actuator-augmented backstepping's last link, for one channel (docs/control.md, "Through the
 //! servo"). The law's output δ* is the virtual control of the chain so far; the servo state δ
 //! (its encoder) is one more link, T·δ̇ = δ_c − δ. δ* passes through a critically damped
-//! second-order command filter (Farrell, Polycarpou, Sharma & Dong 2009),
-//!   ẍ_f = ω_f²·(sat(δ*) − x_f) − 2·ω_f·ẋ_f,   sat at ±limit,
+//! second-order command filter with magnitude and rate limits (Farrell, Polycarpou, Sharma & Dong
+//! 2009, with ζ = 1),
+//!   ẍ_f = 2·ω_f·(sat_R(ω_f/2·(sat_M(δ*) − x_f)) − ẋ_f),   sat_M at ±limit, sat_R at ±rate_limit,
 //! which gives δ*'s filtered value x_f and its rate ẋ_f without differentiating the law, and
 //! the command makes the servo model's error s_δ = δ − x_f decay at k_δ:
 //!   δ_c = δ + T·(ẋ_f − k_δ·(δ − x_f))   ⇒   ṡ_δ = −k_δ·s_δ on the model.
-//! The filter is discretized exactly at the control period (δ* held over it); x_f is then
-//! clamped to ±limit (its rate zeroed there). A value type; step() allocates nothing.
+//! In its linear range the filter is ẍ_f = ω_f²·(sat_M(δ*) − x_f) − 2·ω_f·ẋ_f, discretized exactly
+//! at the control period (δ* held over it); a period that starts rate-saturated is integrated
+//! exactly with the saturation held, ẋ_f relaxing to ±R at 2·ω_f. x_f is then clamped to ±limit
+//! (its rate zeroed there). A value type; step() allocates nothing.
 class ServoCompensator {
  public:
   //! Throws ParameterError (see ServoCompensatorParameters::validate; "Ts" when not > 0).
-  ServoCompensator(const ServoCompensatorParameters& p, double Ts) : p_(p) {
+  ServoCompensator(const ServoCompensatorParameters& p, double Ts) : p_(p), Ts_(Ts) {
     p.validate();
     require(Ts > 0.0 && std::isfinite(Ts), "Ts", "must be > 0");
     const double w = p.filter_frequency;
@@ -64,7 +69,18 @@ class ServoCompensator {
       reset(delta);
       started_ = true;
     }
-    x_ = Phi_ * x_ + Gamma_ * std::clamp(delta_star, -p_.limit, p_.limit);
+    const double u = std::clamp(delta_star, -p_.limit, p_.limit);
+    const double w = p_.filter_frequency;
+    const double wanted = 0.5 * w * (u - x_[0]);  // the rate the filter's linear range asks for
+    if (p_.rate_limit > 0.0 && std::abs(wanted) > p_.rate_limit) {
+      // ẍ = 2ω·(±R − ẋ) over the period: ẋ relaxes to ±R.
+      const double R = std::copysign(p_.rate_limit, wanted);
+      const double decay = std::exp(-2.0 * w * Ts_);
+      x_[0] += R * Ts_ + (x_[1] - R) * (1.0 - decay) / (2.0 * w);
+      x_[1] = R + (x_[1] - R) * decay;
+    } else {
+      x_ = Phi_ * x_ + Gamma_ * u;
+    }
     if (std::abs(x_[0]) > p_.limit) x_ = {std::copysign(p_.limit, x_[0]), 0.0};
     return delta + p_.time_constant * (x_[1] - p_.tracking_gain * (delta - x_[0]));
   }
@@ -76,6 +92,7 @@ class ServoCompensator {
 
  private:
   ServoCompensatorParameters p_;
+  double Ts_;
   Eigen::Matrix2d Phi_ = Eigen::Matrix2d::Identity();
   Eigen::Vector2d Gamma_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
