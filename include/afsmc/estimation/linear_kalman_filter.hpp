@@ -56,7 +56,8 @@ class LinearKalmanFilter {
     require(m.Q.isApprox(m.Q.transpose()) && m.Q.ldlt().isPositive(), "Q",
             "the process noise must be symmetric positive semi-definite");
     // Van Loan: exp([−A Q; 0 Aᵀ]·Ts) = [· Φ⁻¹Q_d; 0 Φᵀ].
-    Eigen::MatrixXd loan = Eigen::MatrixXd::Zero(2 * N, 2 * N);
+    constexpr Eigen::Index kLoan = 2 * static_cast<Eigen::Index>(N);
+    Eigen::MatrixXd loan = Eigen::MatrixXd::Zero(kLoan, kLoan);
     loan.topLeftCorner(N, N) = -m.A * Ts;
     loan.topRightCorner(N, N) = m.Q * Ts;
     loan.bottomRightCorner(N, N) = m.A.transpose() * Ts;
