@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # scripts/soak.sh [OUT]: 24 h of simulated flight with sensor noise on paper-disturbed (fins ×2,
 # current) for three forms of the law — the pure law, boundary layer + freeze (the robust preset
-# before s_Δ and σ), and the robust preset (robust-disturbed.toml) — and the figure of κ̂ and
-# ‖B̂ − B̂(0)‖ over time, docs/figures/soak-24h.png (docs/results.md). ≈ 15 s on 2 cores.
+# before s_Δ and σ), and the robust preset (robust-disturbed.toml) — then flight-ready.toml (20 Hz,
+# delay, 1 s servos, the same noise through its Kalman filters), and the figure of κ̂ and
+# ‖B̂ − B̂(0)‖ over time, docs/figures/soak-24h.png (docs/results.md). ≈ 20 s on 2 cores.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 afsmc="$here/build/bin/afsmc"
@@ -22,9 +23,11 @@ pure=$!
   --set vehicle.fin_coefficient_factor=2.0 "${noise[@]}" "${old[@]}" > /dev/null 2> "$out/boundary.log" || [ $? -eq 4 ]   # 4: flown, acceptance failed
 wait "$pure" || [ $? -eq 4 ]
 "$afsmc" run "$here/scenarios/robust-disturbed.toml" --no-figures --out "$out/robust" "${noise[@]}" > /dev/null 2> "$out/robust.log" || [ $? -eq 4 ]
+# flight-ready.toml carries its noise and filters; only the duration and the log period change.
+"$afsmc" run "$here/scenarios/flight-ready.toml" --no-figures --out "$out/flight-ready" "${noise[@]:0:4}" > /dev/null 2> "$out/flight-ready.log" || [ $? -eq 4 ]
 # ‖B̂ − B̂(0)‖ per channel, B̂(0) being each run's own first logged singletons (the pure law flies
 # the paper's map, the robust preset B̂(0) = 0): OUT/NAME/estimates.csv, t in hours.
-for v in pure boundary robust; do
+for v in pure boundary robust flight-ready; do
   /usr/bin/python3 - "$out/$v/trajectory.csv" > "$out/$v/estimates.csv" <<'PY'
 import csv, math, sys
 rows = csv.DictReader(open(sys.argv[1]))
@@ -52,7 +55,8 @@ set yrange [1e-2:1e7]
 set ylabel "κ̂ [rad]"
 do for [ch in "pitch yaw"] {
   set title sprintf("switching gain κ̂, %s channel", ch)
-  plot "$out/pure/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
+  plot "$out/flight-ready/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 6 lc rgb "#98df8a" title "flight-ready loop (under)", \
+       "$out/pure/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
        "$out/boundary/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
        "$out/robust/estimates.csv" using 1:(column("kappa_".ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
 }
@@ -64,7 +68,8 @@ set xlabel "time t [h]"
 set ylabel "‖B̂ − B̂(0)‖ [rad]"
 do for [ch in "pitch yaw"] {
   set title sprintf("singletons B̂, %s channel", ch)
-  plot "$out/pure/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
+  plot "$out/flight-ready/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 6 lc rgb "#98df8a" title "flight-ready loop (under)", \
+       "$out/pure/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 2 lc rgb "#d62728" title "pure law", \
        "$out/boundary/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 3 dt 2 lc rgb "#ff7f0e" title "boundary layer + freeze", \
        "$out/robust/estimates.csv" using 1:(column("b_distance_".ch)) with lines lw 1.2 lc rgb "#1f77b4" title "robust preset"
 }

@@ -122,31 +122,42 @@ TEST(RobustVariants, TheRobustPresetsEstimatesStopGrowingUnderNoise) {
     for (const char* k : {".afsmc.adapt_on_s_delta=none", ".afsmc.leakage=0"})
       old.push_back(std::string(c) + k);
   const auto winding = fly("robust-disturbed", old);
-  const afsmc::Trajectory& tr = robust->trajectory();
-  for (std::size_t c = 0; c < 2; ++c) {
-    const std::string suffix = c == 0 ? "pitch" : "yaw";
-    EXPECT_EQ(robust->sliding(c)->kappa_growth_rate, 0.0) << suffix;
-    // ‖B̂(t) − B̂(0)‖: the switching σ holds it near M0 = 0.3; it neither grows nor drifts.
-    constexpr double kM0 = 0.3;
-    const auto distance = [&](double t) {
-      double d2 = 0.0;
-      for (int r = 0; r < 6; ++r) {
-        const std::string b = "b_" + suffix + "_" + std::to_string(r);
-        const double d = kappa_at(tr, b.c_str(), t) - kappa_at(tr, b.c_str(), 0.0);
-        d2 += d * d;
-      }
-      return std::sqrt(d2);
-    };
-    for (double t = 0.0; t <= 3600.0; t += 60.0)
-      EXPECT_LT(distance(t), kM0 + 0.05) << suffix << " at " << t << " s";
-    if (distance(3600.0) < kM0 - 0.01)  // still approaching M0
-      EXPECT_GT(distance(3600.0), distance(1800.0)) << suffix;
-    else
-      EXPECT_LT(std::abs(distance(3600.0) - distance(1800.0)), 0.01) << suffix;
-    EXPECT_GT(pure->sliding(c)->kappa_growth_rate, 0.005) << suffix;
-    EXPECT_GT(winding->sliding(c)->kappa_growth_rate, 1e-4) << suffix;
+  // flight-ready.toml (20 Hz, delay, 1 s servos, the same noise through its Kalman filters): the
+  // same stop on the loop a vehicle flies, over 4 h (its pitch B̂ reaches M0 in ≈ 1.5 h).
+  const auto flight_ready =
+      fly("flight-ready", {"simulation.duration_s=14400", "simulation.log_period_s=10"});
+  for (const afsmc::sim::Run* run : {robust.get(), flight_ready.get()}) {
+    const afsmc::Trajectory& tr = run->trajectory();
+    const double end = run == robust.get() ? 3600.0 : 14400.0;
+    for (std::size_t c = 0; c < 2; ++c) {
+      const std::string suffix = std::string(c == 0 ? "pitch" : "yaw") +
+                                 (run == robust.get() ? " (robust)" : " (flight-ready)");
+      const std::string channel = c == 0 ? "pitch" : "yaw";
+      EXPECT_EQ(run->sliding(c)->kappa_growth_rate, 0.0) << suffix;
+      // ‖B̂(t) − B̂(0)‖: the switching σ holds it near M0 = 0.3; it neither grows nor drifts.
+      constexpr double kM0 = 0.3;
+      const auto distance = [&](double t) {
+        double d2 = 0.0;
+        for (int r = 0; r < 6; ++r) {
+          const std::string b = "b_" + channel + "_" + std::to_string(r);
+          const double d = kappa_at(tr, b.c_str(), t) - kappa_at(tr, b.c_str(), 0.0);
+          d2 += d * d;
+        }
+        return std::sqrt(d2);
+      };
+      for (double t = 0.0; t <= end; t += 60.0)
+        EXPECT_LT(distance(t), kM0 + 0.05) << suffix << " at " << t << " s";
+      if (distance(end) < kM0 - 0.01)  // still approaching M0
+        EXPECT_GT(distance(end), distance(end / 2)) << suffix;
+      else
+        EXPECT_LT(std::abs(distance(end) - distance(end / 2)), 0.01) << suffix;
+    }
+    EXPECT_TRUE(afsmc::io::evaluate_acceptance(*run).passed());
   }
-  EXPECT_TRUE(afsmc::io::evaluate_acceptance(*robust).passed());
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_GT(pure->sliding(c)->kappa_growth_rate, 0.005) << c;
+    EXPECT_GT(winding->sliding(c)->kappa_growth_rate, 1e-4) << c;
+  }
 }
 
 }  // namespace
