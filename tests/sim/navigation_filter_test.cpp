@@ -14,6 +14,7 @@
 #include "afsmc/random.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "plants/remus100/assemble.hpp"
+#include "rejected_key.hpp"
 
 namespace {
 
@@ -198,12 +199,7 @@ TEST(NavigationFilter, EstimatesBeatTheSensorsInTheLoop) {
 TEST(NavigationFilter, BadKeysAreNamed) {
   const auto file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / "robust-disturbed.toml";
   const auto rejects = [&](const std::vector<std::string>& sets, const std::string& key) {
-    try {
-      (void)afsmc::io::prepare_run(file, sets);
-      ADD_FAILURE() << key << " accepted";
-    } catch (const std::exception& e) {
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
+    expect_rejected_naming(file, sets, key);
   };
   rejects({"estimator.kind=luenberger"}, "estimator.kind");
   rejects({"estimator.kind=kalman", "estimator.kalman.z_m=0"}, "estimator.kalman.z_m");

@@ -23,6 +23,7 @@ struct Case {
   const char* name;  //!< the test's name
   const char* scenario;
   std::vector<std::string> sets;
+  std::vector<std::string> envelope = {"z", "psi"};  //!< the columns a campaign's envelope takes
 };
 
 std::string describe(const Case& c) {
@@ -54,7 +55,7 @@ TEST_P(StepLoop, AllocatesNothingFromTheFirstStepToTheEnd) {
   afsmc::io::CsvWriter writer(csv);
   sim->attach(writer);
   const auto grid = afsmc::io::EnvelopeGrid::of_run(30.0, 0.05);
-  afsmc::io::GridSampler envelope(grid, {"z", "psi"});
+  afsmc::io::GridSampler envelope(grid, c.envelope);
   sim->attach(envelope);
   const auto disturbance = sim->disturbance_columns();
   afsmc::io::ColumnDigest digest({disturbance.begin(), disturbance.end()});
@@ -109,7 +110,16 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"autopilot_20hz", "autopilot-20hz.toml", {}},
         Case{"delay_within_a_period",
              "robust-disturbed.toml",
-             {"simulation.computation_delay_s=0.03"}}),
+             {"simulation.computation_delay_s=0.03"}},
+        // the whole flight-ready loop: 20 Hz, delay, lagging servos, the servo model, Kalman
+        Case{"flight_ready", "flight-ready.toml", {}},
+        // the benchmarks' loop: actuator lag, noisy sensors, the linear Kalman filter
+        Case{"ball_beam_flight_ready", "ball-beam-flight-ready.toml", {}, {"r"}},
+        Case{"cart_pole_flight_ready",
+             "cart-pole-flight-ready.toml",
+             {"cart.sensors.rate_hz=50"},
+             {"x", "theta"}},
+        Case{"tora_flight_ready", "tora-flight-ready.toml", {}, {"xi"}}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
       return std::string(param_info.param.name);
     });

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "afsmc/chain/chain_navigation_config.hpp"
 #include "afsmc/laws/builtin_laws.hpp"
 #include "afsmc/reference/reference_config.hpp"
 #include "afsmc/schema/acceptance_window.hpp"
@@ -24,13 +25,17 @@ inline constexpr schema::Choices<BacksteppingForm> kBacksteppingForms{kBackstepp
                                                                       kBacksteppingFormChoices};
 
 //! The channel of an under-actuated chain plant (ball and beam, cart–pole, TORA): the reference
-//! of the un-actuated output z₁, the surface's gains (surface/chain_surface.hpp) and the law.
+//! of the un-actuated output z₁, the surface's gains (surface/chain_surface.hpp) and the law;
+//! and the loop around it: the actuator's lag, the sensors and the estimator.
 struct ChainChannelConfig {
   ReferenceConfig reference;
   std::vector<double> c;  //!< c₀ … c_{rz−1} of φ₁
   std::vector<double> k;  //!< K₁ … K_{rx−1} of Eq. (27)
   BacksteppingForm form = BacksteppingForm::textbook;
   ChannelLawConfig laws;
+  double actuator_time_constant_s = 0.0;  //!< T of the actuator's lag T·u̇ = u_c − u; 0: none
+  ChainSensorConfig sensors{};
+  ChainEstimatorConfig estimator{};
 
   bool operator==(const ChainChannelConfig&) const = default;
 };
@@ -48,6 +53,14 @@ inline void describe(schema::Visitor& v, ChainChannelConfig& c, const ReferenceU
   schema::choice(v, "form", c.form, kBacksteppingForms,
                  {"", {}, "the backstepping recursion: with or without the cross terms"});
   describe_laws(v, c.laws, "the channel's law", [](const LawInfo&, schema::Visitor&) {});
+  v.number("actuator_time_constant_s", c.actuator_time_constant_s,
+           {"s", schema::kNonNegative,
+            "first-order lag of the actuator, T*u' = u_c - u (after the limit); 0 = none"});
+  const std::size_t n = rz + rx;
+  v.table("sensors", "what the law's measurement of the state is",
+          [&](schema::Visitor& t) { describe(t, c.sensors, n); });
+  v.table("estimator", "the stage between the sensors and the law",
+          [&](schema::Visitor& t) { describe(t, c.estimator, n); });
 }
 
 //! The surface gains of a chain channel (its c and k, checked by ChainSurface).

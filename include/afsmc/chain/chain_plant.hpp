@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "afsmc/chain/chain_navigation.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
 
 namespace afsmc::chain {
@@ -34,9 +35,10 @@ concept Benchmark = requires(const B& b, const typename B::State& q, double u) {
 };
 
 //! A benchmark as the sampled loop flies it (a sim::Plant with one channel): the input is held
-//! over the control period and clipped at the actuator's limit; the autopilot measures the true
-//! state (no sensor noise: these benchmarks are about the chain, not the sensors). The log holds
-//! the state, the actual input and the commanded one.
+//! over the control period and clipped at the actuator's limit, then (with a time constant T > 0)
+//! lagged, T·u̇ = sat(u_c) − u, exactly at each plant step; the autopilot measures the state
+//! through ChainSensors (exactly, unless they are given noise or a rate). The log holds the
+//! true state, the actual input and the commanded one.
 template <Benchmark B>
 class ChainPlant {
  public:
@@ -47,28 +49,38 @@ class ChainPlant {
   using Measurement = std::array<double, N>;
   static constexpr std::size_t channel_count = 1;
 
-  //! Throws std::invalid_argument when the channel's output is not one of the state's columns.
-  ChainPlant(B physics, State initial)
+  //! Throws std::invalid_argument when the channel's output is not one of the state's columns,
+  //! ParameterError ("actuator_time_constant_s") for a lag not >= 0.
+  ChainPlant(B physics, State initial, ChainSensors<N> sensors = {},
+             double actuator_time_constant = 0.0)
       : physics_(std::move(physics)),
         channel_(physics_.channel()),
         output_(output_index(channel_)),
-        initial_(std::move(initial)) {}
+        initial_(std::move(initial)),
+        sensors_(sensors),
+        lag_(actuator_time_constant) {
+    require(std::isfinite(lag_) && lag_ >= 0.0, "actuator_time_constant_s", "must be >= 0");
+  }
 
   [[nodiscard]] State initial_state() const { return initial_; }
 
-  Inputs actuate(const Command& command, double /*h*/) noexcept {
-    actual_ = std::clamp(command, -channel_.actuator_limit, channel_.actuator_limit);
+  Inputs actuate(const Command& command, double h) noexcept {
+    const double target = std::clamp(command, -channel_.actuator_limit, channel_.actuator_limit);
+    if (lag_ == 0.0) {
+      actual_ = target;
+    } else {
+      if (h != lag_h_) {  // the step is constant in a run: e^(−h/T) once
+        lag_h_ = h;
+        lag_gain_ = -std::expm1(-h / lag_);
+      }
+      actual_ += lag_gain_ * (target - actual_);
+    }
     return actual_;
   }
   void derivative(const State& q, const Inputs& u, State& dq) const noexcept {
     dq = physics_.dynamics(q, u);
   }
-  [[nodiscard]] Measurement measure(const State& q) const noexcept {
-    Measurement m;
-    for (int i = 0; i < N; ++i)
-      m[i] = q[i];
-    return m;
-  }
+  [[nodiscard]] Measurement measure(const State& q) noexcept { return sensors_.measure(q); }
 
   [[nodiscard]] const sim::ChannelSpec& channel(std::size_t /*c*/) const { return channel_; }
   //! The channel's output: the state's column that ChannelSpec::output names.
@@ -118,6 +130,9 @@ class ChainPlant {
   sim::ChannelSpec channel_;
   int output_;
   State initial_;
+  ChainSensors<N> sensors_;
+  double lag_ = 0.0;
+  double lag_h_ = 0.0, lag_gain_ = 1.0;
   double actual_ = 0;
 };
 

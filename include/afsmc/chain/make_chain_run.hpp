@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -7,6 +10,7 @@
 
 #include "afsmc/chain/chain_autopilot.hpp"
 #include "afsmc/chain/chain_config.hpp"
+#include "afsmc/chain/chain_navigation.hpp"
 #include "afsmc/chain/chain_plant.hpp"
 #include "afsmc/sim/acceptance_monitor.hpp"
 #include "afsmc/sim/run.hpp"
@@ -29,6 +33,17 @@ struct ChainRunSpec {
          ": d = sgn(ds/du) of the nominal model at the equilibrium with these surface gains";
 }
 
+//! Per control period Ts, how often sensors sampling at `rate_hz` read (0: every period).
+//! Throws ParameterError ("rate_hz") unless 1/rate is an integer multiple of Ts.
+[[nodiscard]] inline int sensor_every(double rate_hz, double Ts) {
+  if (rate_hz == 0.0) return 1;
+  const double n = 1.0 / (rate_hz * Ts);
+  const double rounded = std::round(n);
+  require(rounded >= 1.0 && std::abs(n - rounded) <= 1e-9 * rounded, "rate_hz",
+          "its period 1/rate must be an integer multiple of the control period");
+  return static_cast<int>(rounded);
+}
+
 //! The run of a chain plant B, ready to fly: the true physics flown by the channel's law on the
 //! surface of the nominal model. Both are a B (the nominal one's chain model is the surface's).
 //! Throws ParameterError naming the scenario key at fault.
@@ -43,7 +58,27 @@ template <class B>
       renamed("simulation", {}, [&] { return sim::LoopTiming::of(simulation); });
   // The channel's name is its scenario table (B::channel_name, e.g. "position"): one name.
   const std::string table(B::channel_name);
-  ChainPlant<B> plant(physics, initial);
+  // The loop around the law: the sensors and the actuator's lag of the true plant, the
+  // estimator on the nominal model.
+  std::array<double, B::N> sigma{};
+  for (std::size_t i = 0; i < channel.sensors.noise.size() && i < sigma.size(); ++i)
+    sigma[i] = channel.sensors.noise[i];
+  const int every = renamed(table + ".sensors", {}, [&] {
+    return sensor_every(channel.sensors.rate_hz, simulation.control_period_s);
+  });
+  ChainPlant<B> plant =
+      renamed(table, {{"noise", "sensors.noise"}, {"rate_hz", "sensors.rate_hz"}}, [&] {
+        return ChainPlant<B>(
+            physics, initial,
+            ChainSensors<B::N>(sigma, every, static_cast<std::uint64_t>(simulation.seed)),
+            channel.actuator_time_constant_s);
+      });
+  ChainNavigation<B> navigation = renamed(
+      table, {{"process_noise", "estimator.process_noise"}, {"noise", "sensors.noise"}}, [&] {
+        if (channel.estimator.kind == ChainEstimatorKind::pass_through) return ChainNavigation<B>();
+        return ChainNavigation<B>(nominal, channel.estimator.process_noise, sigma, every,
+                                  simulation.control_period_s);
+      });
   const double u_max = plant.channel(0).actuator_limit;
   ChainAutopilot<B> autopilot = renamed(table, {}, [&] {
     ChainSurface<B> surface(nominal, surface_gains(channel));
@@ -60,10 +95,11 @@ template <class B>
   });
   ReferenceSignal reference =
       renamed(table + ".reference", {}, [&] { return to_signal(channel.reference, spec.units); });
-  using Loop = sim::SampledLoop<ChainPlant<B>, ChainAutopilot<B>>;
-  using Run = sim::LoopRun<ChainPlant<B>, ChainAutopilot<B>>;
+  using Loop = sim::SampledLoop<ChainPlant<B>, ChainAutopilot<B>, ChainNavigation<B>>;
+  using Run = sim::LoopRun<ChainPlant<B>, ChainAutopilot<B>, ChainNavigation<B>>;
   return std::make_unique<Run>(
-      Loop(std::move(plant), std::move(autopilot), {std::move(reference)}, timing),
+      Loop(std::move(plant), std::move(autopilot), {std::move(reference)}, timing,
+           std::move(navigation)),
       sim::AcceptanceSpec{
           {acceptance.tolerance}, acceptance.settle_s, acceptance.hold_s, spec.finals});
 }
