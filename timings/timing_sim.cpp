@@ -55,6 +55,12 @@ BENCHMARK_CAPTURE(BM_SimulationStep, noisy_sensors_complementary, "noisy-sensors
                   {"estimator.kind=complementary"});
 BENCHMARK_CAPTURE(BM_SimulationStep, noisy_sensors_raw, "noisy-sensors.toml",
                   {"estimator.kind=pass_through"});
+// The whole flight-ready loop (a 20 Hz period: 5 plant steps, the Kalman filters, the servo
+// model), and the same loop at 100 Hz for a per-period comparison with the rows above.
+BENCHMARK_CAPTURE(BM_SimulationStep, flight_ready, "flight-ready.toml");
+BENCHMARK_CAPTURE(BM_SimulationStep, flight_ready_at_100hz, "flight-ready.toml",
+                  {"simulation.control_period_s=0.01", "simulation.computation_delay_s=0.01",
+                   "simulation.log_period_s=0.01"});
 
 // One control period of a benchmark plant (docs/plants.md) through the plant-agnostic Run: the
 // chain surface on nested duals, the law, the plant's RK4 substeps (10 at step_s = 0.001 s for
@@ -74,6 +80,10 @@ void BM_BenchmarkStep(benchmark::State& bench, const char* scenario) {
 BENCHMARK_CAPTURE(BM_BenchmarkStep, ball_beam, "ball-beam.toml");
 BENCHMARK_CAPTURE(BM_BenchmarkStep, cart_pole, "cart-pole.toml");
 BENCHMARK_CAPTURE(BM_BenchmarkStep, tora, "tora.toml");
+// Their flight-ready loops: actuator lag, noisy sensors, the linear Kalman filter.
+BENCHMARK_CAPTURE(BM_BenchmarkStep, ball_beam_flight_ready, "ball-beam-flight-ready.toml");
+BENCHMARK_CAPTURE(BM_BenchmarkStep, cart_pole_flight_ready, "cart-pole-flight-ready.toml");
+BENCHMARK_CAPTURE(BM_BenchmarkStep, tora_flight_ready, "tora-flight-ready.toml");
 
 // A whole run: assemble and fly (its rows go to no sink: the simulation alone). Counter x_realtime:
 // simulated seconds per wall second.

@@ -14,9 +14,10 @@
 
 namespace {
 
-std::unique_ptr<afsmc::sim::Run> fly(std::vector<std::string> sets) {
+std::unique_ptr<afsmc::sim::Run> fly(std::vector<std::string> sets,
+                                     const char* scenario = "servo-lag.toml") {
   auto run = afsmc::io::prepare_run(
-      std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / "servo-lag.toml", sets);
+      std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / scenario, sets);
   (void)run->record();
   run->run();
   return run;
@@ -38,6 +39,24 @@ TEST(ServoModel, CarriesBothRobustLawsThroughASlowServo) {
     for (const char* c : {"delta_s_star", "delta_r_star", "delta_s_filtered", "delta_r_filtered"})
       EXPECT_NE(std::find(columns.begin(), columns.end(), c), columns.end()) << c;
   }
+}
+
+// flight-ready.toml (docs/results.md, "A flight-ready loop"): 20 Hz, one period of delay, fins
+// lagging 1 s behind a rate limit, noise through the Kalman filters. Over three realizations both
+// tuned laws hold, the AFSMC's fins moving less than the SMC's; without the servo model the
+// AFSMC's heading limit-cycles.
+TEST(ServoModel, OnTheFlightReadyLoopBothLawsHoldOnlyThroughIt) {
+  for (const char* seed : {"simulation.seed=1", "simulation.seed=2", "simulation.seed=3"}) {
+    const auto afsmc = fly({seed}, "flight-ready.toml");
+    const auto smc =
+        fly({seed, "depth.controller=smc", "heading.controller=smc"}, "flight-ready.toml");
+    EXPECT_TRUE(afsmc->acceptance().passed()) << seed;
+    EXPECT_TRUE(smc->acceptance().passed()) << seed;
+    for (std::size_t c = 0; c < 2; ++c)
+      EXPECT_LT(afsmc->metrics(c).total_variation_rate, smc->metrics(c).total_variation_rate)
+          << seed << " channel " << c;
+  }
+  EXPECT_FALSE(fly({"servo_model.time_constant_s=0"}, "flight-ready.toml")->acceptance().passed());
 }
 
 TEST(ServoModel, OffLogsNothingMoreAndBadKeysAreNamed) {
