@@ -338,6 +338,47 @@ std::pair<std::vector<RunSummary>, std::string> compare(io::Comparison c, const 
   return {std::move(runs), std::move(md)};
 }
 
+// A scenario given by a bare name that is no file here (`afsmc run paper-nominal`): the shipped
+// scenario of that name, dir/NAME.toml, when there is one; otherwise what was given (the reader
+// then says it cannot open it).
+fs::path shipped_or_given(const fs::path& given, const fs::path& dir) {
+  std::error_code ec;
+  if (given.empty() || given.has_parent_path() || fs::exists(given, ec)) return given;
+  fs::path name = given;
+  if (name.extension() != ".toml") name += ".toml";
+  const fs::path shipped = dir / name;
+  return fs::is_regular_file(shipped, ec) ? shipped : given;
+}
+
+// `afsmc scenarios`: the shipped scenarios in `dir`, one per line: the name to give `run`, the
+// plant and the description.
+int list_scenarios(const fs::path& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path());
+  if (ec) {
+    std::fprintf(stderr, "error: %s: cannot list the shipped scenarios (%s)\n",
+                 dir.string().c_str(), ec.message().c_str());
+    return kFailure;
+  }
+  std::sort(files.begin(), files.end(),
+            [](const fs::path& a, const fs::path& b) { return a.stem() < b.stem(); });
+  std::size_t width = 0;
+  for (const fs::path& f : files)
+    width = std::max(width, f.stem().string().size());
+  for (const fs::path& f : files) {
+    const io::ReadScenario s = io::read_scenario_file(f);
+    std::printf("%-*s  %-14s  %s\n", static_cast<int>(width), f.stem().string().c_str(),
+                std::string(kPlants.name(s.scenario.plant)).c_str(),
+                s.scenario.description.c_str());
+  }
+  std::printf("\n%zu scenarios in %s; `afsmc run NAME` flies one by its name.\n", files.size(),
+              dir.string().c_str());
+  return kOk;
+}
+
 // The cases of `afsmc paper`: those of the registry's plant with a paper hook (paper_cases).
 std::span<const std::string_view> paper_cases() {
   std::span<const std::string_view> cases;
@@ -436,6 +477,10 @@ int run_command_line(int argc, char** argv) {
                      "print the plants a scenario can fly (`plant = \"NAME\"`), one name per line, "
                      "then exit");
   }
+
+  auto* scenarios = app.add_subcommand(
+      "scenarios", "list the shipped scenarios (a command takes one by its name: run NAME)");
+  scenarios->add_option("--scenarios", scenario_dir, "where the shipped scenarios are");
 
   auto* trim = app.add_subcommand("trim", "straight-and-level trim of the scenario's vehicle");
   trim->add_option("scenario", scenario_file,
@@ -629,6 +674,20 @@ int run_command_line(int argc, char** argv) {
     return print_error(e, kBadInput);
   }
 
+  // A bare name is a shipped scenario's (afsmc scenarios lists them).
+  for (fs::path* f : {&scenario_file, &campaign_args.options.scenario_file,
+                      &sweep_options.scenario_file, &tune_args.options.conditions.scenario_file}) {
+    *f = shipped_or_given(*f, scenario_dir);
+    std::error_code ec;
+    if (!f->empty() && !f->has_parent_path() && !fs::exists(*f, ec)) {
+      std::fprintf(stderr,
+                   "error: %s: no such scenario file here, and no shipped scenario of that name "
+                   "(`afsmc scenarios` lists them)\n",
+                   f->string().c_str());
+      return kBadInput;
+    }
+  }
+
   if (campaign->parsed()) {
     campaign_args.figures = !campaign_no_figures;
     return app::run_campaign_command(campaign_args);
@@ -729,6 +788,7 @@ int run_command_line(int argc, char** argv) {
   }
 
   try {
+    if (scenarios->parsed()) return list_scenarios(scenario_dir);
     if (check->parsed()) {
       const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
       (void)io::assemble(s);

@@ -175,3 +175,12 @@ endif()
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
 set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
                      scripts.benchmark_sweeps PROPERTIES COST 20)
+
+# The shipped scenarios by name: listed by `afsmc scenarios`, taken by a bare name from any folder.
+add_test(NAME cli.scenarios_lists_the_shipped
+         COMMAND ${expect} 0 "flight-ready +remus100 +A flight-ready loop" $<TARGET_FILE:afsmc> scenarios)
+add_test(NAME cli.a_bare_name_is_a_shipped_scenario
+         COMMAND ${expect} 0 "name = \"cart-pole-flight-ready\"" $<TARGET_FILE:afsmc> check cart-pole-flight-ready)
+add_test(NAME cli.an_unknown_bare_name_points_at_the_list
+         COMMAND ${expect} 2 "nosuch: no such scenario file here, and no shipped scenario of that name \\(`afsmc scenarios`"
+                 $<TARGET_FILE:afsmc> run nosuch)
