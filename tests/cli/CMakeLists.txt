@@ -152,7 +152,7 @@ set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)
 add_test(NAME cli.nothing_lost
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost.sh $<TARGET_FILE:afsmc>
                  ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/nothing_lost)
-set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300)
+set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300 COST 50)
 # The study scripts' OUT folders: foreign ones refused, their own replaced whole, nothing left by
 # a failed or interrupted study (scripts/lib/study-folder.sh).
 add_test(NAME cli.study_folder
@@ -174,7 +174,7 @@ endif()
 # ctest starts tests in decreasing COST (its measured times once a tree has run them): the long
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
 set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
-                     scripts.benchmark_sweeps PROPERTIES COST 20)
+                     scripts.benchmark_sweeps cli.paper cli.tune cli.output_folder PROPERTIES COST 20)
 
 # The shipped scenarios by name: listed by `afsmc scenarios`, taken by a bare name from any folder.
 add_test(NAME cli.scenarios_lists_the_shipped

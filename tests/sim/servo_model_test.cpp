@@ -46,6 +46,11 @@ TEST(ServoModel, CarriesBothRobustLawsThroughASlowServo) {
 // tuned laws hold, the AFSMC's fins moving less than the SMC's; without the servo model the
 // AFSMC's heading limit-cycles.
 TEST(ServoModel, OnTheFlightReadyLoopBothLawsHoldOnlyThroughIt) {
+#ifdef AFSMC_SANITIZED_BUILD
+  // Seven whole flights test numbers, not memory safety (the stored summary of flight-ready.toml
+  // and the no-allocation case fly the same code under the sanitizers): Release builds only.
+  GTEST_SKIP() << "seven flights: Release builds only";
+#endif
   for (const char* seed : {"simulation.seed=1", "simulation.seed=2", "simulation.seed=3"}) {
     const auto afsmc = fly({seed}, "flight-ready.toml");
     const auto smc =
