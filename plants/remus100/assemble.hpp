@@ -148,9 +148,9 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
         p.bias_walk = {n.z_bias_walk_m_sqrt_s, deg2rad(n.theta_bias_walk_deg_sqrt_s),
                        deg2rad(n.q_bias_walk_deg_s_sqrt_s), deg2rad(n.psi_bias_walk_deg_sqrt_s),
                        deg2rad(n.r_bias_walk_deg_s_sqrt_s)};
-        p.depth_every = sensor_every(n.depth_rate_hz, Ts);
-        p.attitude_every = sensor_every(n.attitude_rate_hz, Ts);
-        p.rate_every = sensor_every(n.rate_gyro_rate_hz, Ts);
+        p.depth_every = sim::sensor_every(n.depth_rate_hz, Ts);
+        p.attitude_every = sim::sensor_every(n.attitude_rate_hz, Ts);
+        p.rate_every = sim::sensor_every(n.rate_gyro_rate_hz, Ts);
         return SensorNoise(p, seed, Ts);
       });
   State x0;
@@ -220,9 +220,9 @@ inline GaussMarkovParameters process(const ProcessConfig& p, double scale) {
 //! control period Ts.
 [[nodiscard]] inline NavigationFilter make_navigation(const RemusConfig& c, double Ts) {
   const SensorsConfig& n = c.sensors;
-  const int depth = sensor_every(n.depth_rate_hz, Ts),
-            attitude = sensor_every(n.attitude_rate_hz, Ts),
-            rate = sensor_every(n.rate_gyro_rate_hz, Ts);
+  const int depth = sim::sensor_every(n.depth_rate_hz, Ts),
+            attitude = sim::sensor_every(n.attitude_rate_hz, Ts),
+            rate = sim::sensor_every(n.rate_gyro_rate_hz, Ts);
   return renamed(
       "estimator", {{"u0", "=depth.surface_u0_mps"}, {"nomoto", "=vehicle.coefficients"}}, [&] {
         return NavigationFilter(c.estimator, coefficients(c.vehicle), c.depth.surface_u0_mps,

@@ -220,14 +220,6 @@ inline void describe(schema::Visitor& v, SensorsConfig& c) {
            {"Hz", kNonNegative, std::string("rate gyros' (q, r) sample rate") + rate});
 }
 
-//! A sensor's sample rate [Hz] in control periods of Ts [s]: 1 for 0 (every period), else
-//! round(1/(rate·Ts)); 0 when 1/rate is not an integer multiple of Ts (≥ 1).
-[[nodiscard]] inline int sensor_every(double rate_hz, double Ts) noexcept {
-  if (rate_hz == 0.0) return 1;
-  if (!(rate_hz > 0.0) || !sim::is_multiple(1.0 / rate_hz, Ts)) return 0;
-  return static_cast<int>(std::lround(1.0 / (rate_hz * Ts)));
-}
-
 //! The outer loop of a successive-loop depth autopilot (depth → θ_d → fin; Prestero 2001, Fig.
 //! 9-8): θ_d = clamp(γ·(z̃ + k_z·∫z̃ dt), ±theta_max), keys of the pid and integral_smc tables.
 struct SuccessiveLoopConfig {

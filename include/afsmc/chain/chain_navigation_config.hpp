@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "afsmc/schema/schema.hpp"
@@ -17,13 +18,20 @@ struct ChainSensorConfig {
   bool operator==(const ChainSensorConfig&) const = default;
 };
 
-inline void describe(schema::Visitor& v, ChainSensorConfig& c, std::size_t n) {
-  v.numbers("noise", c.noise,
-            {"state", schema::kNonNegative,
-             "standard deviation of each state's measurement noise, in the order and units of "
-             "the state's columns (docs/plants.md); empty: the state measured exactly"});
-  v.check(c.noise.empty() || c.noise.size() == n, "noise",
+//! Declares `key`, a list of one non-negative value per state (n of them) or none.
+inline void describe_per_state(schema::Visitor& v, std::string_view key,
+                               std::vector<double>& values, std::size_t n, std::string_view unit,
+                               std::string_view doc) {
+  v.numbers(key, values, {unit, schema::kNonNegative, doc});
+  v.check(values.empty() || values.size() == n, key,
           "needs " + std::to_string(n) + " values (one per state) or none");
+}
+
+inline void describe(schema::Visitor& v, ChainSensorConfig& c, std::size_t n) {
+  describe_per_state(v, "noise", c.noise, n, "state",
+                     "standard deviation of each state's measurement noise, in the order and "
+                     "units of the state's columns (docs/plants.md); empty: the state measured "
+                     "exactly");
   v.number("rate_hz", c.rate_hz,
            {"Hz", schema::kNonNegative,
             "the sensors' sample rate, the reading held in between (its period an integer "
@@ -55,12 +63,9 @@ struct ChainEstimatorConfig {
 inline void describe(schema::Visitor& v, ChainEstimatorConfig& c, std::size_t n) {
   schema::choice(v, "kind", c.kind, kChainEstimatorKinds,
                  {"", {}, "what the law flies on (the measurement or an estimate)"});
-  v.numbers("process_noise", c.process_noise,
-            {"state/sqrt(s)", schema::kNonNegative,
-             "kalman: per state, the intensity of the white noise on its derivative (the "
-             "model's error), in the state's unit per second per sqrt(s)"});
-  v.check(c.process_noise.empty() || c.process_noise.size() == n, "process_noise",
-          "needs " + std::to_string(n) + " values (one per state) or none");
+  describe_per_state(v, "process_noise", c.process_noise, n, "state/sqrt(s)",
+                     "kalman: per state, the intensity of the white noise on its derivative (the "
+                     "model's error), in the state's unit per second per sqrt(s)");
   v.check(c.kind != ChainEstimatorKind::kalman || c.process_noise.size() == n, "process_noise",
           "kalman needs " + std::to_string(n) + " values (one per state)");
 }

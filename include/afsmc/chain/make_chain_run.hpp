@@ -1,7 +1,6 @@
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,17 +32,6 @@ struct ChainRunSpec {
          ": d = sgn(ds/du) of the nominal model at the equilibrium with these surface gains";
 }
 
-//! Per control period Ts, how often sensors sampling at `rate_hz` read (0: every period).
-//! Throws ParameterError ("rate_hz") unless 1/rate is an integer multiple of Ts.
-[[nodiscard]] inline int sensor_every(double rate_hz, double Ts) {
-  if (rate_hz == 0.0) return 1;
-  const double n = 1.0 / (rate_hz * Ts);
-  const double rounded = std::round(n);
-  require(rounded >= 1.0 && std::abs(n - rounded) <= 1e-9 * rounded, "rate_hz",
-          "its period 1/rate must be an integer multiple of the control period");
-  return static_cast<int>(rounded);
-}
-
 //! The run of a chain plant B, ready to fly: the true physics flown by the channel's law on the
 //! surface of the nominal model. Both are a B (the nominal one's chain model is the surface's).
 //! Throws ParameterError naming the scenario key at fault.
@@ -63,9 +51,8 @@ template <class B>
   std::array<double, B::N> sigma{};
   for (std::size_t i = 0; i < channel.sensors.noise.size() && i < sigma.size(); ++i)
     sigma[i] = channel.sensors.noise[i];
-  const int every = renamed(table + ".sensors", {}, [&] {
-    return sensor_every(channel.sensors.rate_hz, simulation.control_period_s);
-  });
+  // 0 when 1/rate is no multiple of the control period: ChainSensors names sensors.rate_hz.
+  const int every = sim::sensor_every(channel.sensors.rate_hz, simulation.control_period_s);
   ChainPlant<B> plant =
       renamed(table, {{"noise", "sensors.noise"}, {"rate_hz", "sensors.rate_hz"}}, [&] {
         return ChainPlant<B>(

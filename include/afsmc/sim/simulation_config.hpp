@@ -35,6 +35,14 @@ struct SimulationConfig {
   return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio;
 }
 
+//! A sensor's sample rate [Hz] in control periods of Ts [s]: 1 for 0 (every period), else
+//! round(1/(rate·Ts)); 0 when 1/rate is not an integer multiple of Ts (≥ 1).
+[[nodiscard]] inline int sensor_every(double rate_hz, double Ts) noexcept {
+  if (rate_hz == 0.0) return 1;
+  if (!(rate_hz > 0.0) || !is_multiple(1.0 / rate_hz, Ts)) return 0;
+  return static_cast<int>(std::lround(1.0 / (rate_hz * Ts)));
+}
+
 inline void describe(schema::Visitor& v, SimulationConfig& s) {
   v.number("duration_s", s.duration_s, {"s", schema::kPositive, "run length"});
   v.number("step_s", s.step_s, {"s", schema::kPositive, "plant integration step h (RK4)"});
