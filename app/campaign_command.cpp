@@ -233,7 +233,7 @@ int run_campaign_command(const CampaignCommand& command) {
                                          ? io::write_campaign_figures(staging, *campaign, merged)
                                          : io::FigureReport{};
     folder->publish();
-    if (!figures.message.empty()) std::fprintf(stderr, "%s\n", figures.message.c_str());
+    print_figure_message(figures.message, staging, out);
     figures_failed = !figures.failed.empty();
     const io::CampaignSummary s = io::summarize_campaign(merged);
     std::printf(
@@ -311,7 +311,7 @@ int run_sweep_command(const SweepCommand& command) {
       const io::FigureReport f = command.figures
                                      ? io::write_campaign_figures(dir, *campaigns[k], results[k])
                                      : io::FigureReport{};
-      if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
+      print_figure_message(f.message, staging, out);
       figures_failed = figures_failed || !f.failed.empty();
     }
     // A controller is interrupted when the stop came while it flew (fewer runs than asked) or
@@ -337,7 +337,7 @@ int run_sweep_command(const SweepCommand& command) {
           command.scenario_name + (g_interrupted.load() ? " (interrupted)" : "");
       const io::FigureReport f = io::render_figure_scripts(
           staging / "figures", io::sweep_figure_scripts(title, entries, metric));
-      if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
+      print_figure_message(f.message, staging, out);
       figures_failed = figures_failed || !f.failed.empty();
     }
     folder->publish();

@@ -37,6 +37,8 @@
 #include "afsmc_io/comparison_figures.hpp"
 #include "afsmc_io/comparison_plan.hpp"
 #include "afsmc_io/figures.hpp"
+#include "afsmc_io/margins.hpp"
+#include "afsmc_io/margins_figures.hpp"
 #include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
@@ -156,7 +158,8 @@ int exit_status(const std::vector<RunSummary>& runs, const std::vector<std::stri
 // printed once they are). With `figures`, its figures are drawn there. A stop request (SIGINT,
 // SIGTERM) ends the flight with app::Interrupted.
 RunSummary run_one(const io::ReadScenario& read, sim::Run& run, const fs::path& file,
-                   const fs::path& out, const fs::path& shown, io::FigureRenderer* figures) {
+                   const fs::path& out, const fs::path& shown, io::FigureRenderer* figures,
+                   std::string_view margins = {}) {
   const Scenario& s = read.scenario;
   io::RunWriter writer(out, run);
   {
@@ -167,7 +170,7 @@ RunSummary run_one(const io::ReadScenario& read, sim::Run& run, const fs::path& 
       progress(f);
     });
   }
-  writer.finish(run, s);
+  writer.finish(run, s, margins);
   if (figures) {
     const std::vector<std::string> columns(run.columns().begin(), run.columns().end());
     io::FigureSet set = io::run_figure_set(out, columns, io::figure_options(s, run));
@@ -446,6 +449,9 @@ int run_command_line(int argc, char** argv) {
       "the --set ones (repeatable)";
   run->add_option("--set-file", set_files, set_file_doc);
   run->add_flag("--no-figures", no_figures, "write the data only");
+  bool run_margins = false;
+  run->add_flag("--margins", run_margins,
+                "also measure each loop's margins (afsmc margins, its defaults) into metrics.json");
   bool force = false;
   const std::string force_doc =
       "replace --out even when it is not an afsmc output folder (a folder afsmc replaces holds "
@@ -486,6 +492,23 @@ int run_command_line(int argc, char** argv) {
   trim->add_option("scenario", scenario_file,
                    "scenario file (TOML); default: the canonical vehicle");
   trim->add_option("--set", sets, "override a key (repeatable)");
+
+  io::MarginsOptions margins_options;
+  auto* margins = app.add_subcommand(
+      "margins", "gain, phase and delay margins of each channel's loop, broken at its command");
+  margins->add_option("scenario", scenario_file, "scenario file (TOML)")->required();
+  margins->add_option("--set", sets, "override a key (repeatable)");
+  margins->add_option("--set-file", set_files, set_file_doc);
+  margins->add_option("--record-s", margins_options.record_s,
+                      "the record T [s]: frequencies are multiples of 2π/T (default 100)");
+  margins->add_option("--frequencies", margins_options.frequencies,
+                      "at most this many log-spaced frequencies, 2 to 200 (default 40)");
+  margins->add_option("--amplitude", margins_options.amplitude,
+                      "the injection's RMS as a fraction of the actuator's limit (default 0.01)");
+  margins->add_option("--out", out_dir,
+                      "also write margins.md, margins.json and loop_response.csv there");
+  margins->add_flag("--no-figures", no_figures, "with --out: write the data only");
+  margins->add_flag("--force", force, force_doc);
 
   std::string controllers = "afsmc,smc";
   auto* cmp = app.add_subcommand("compare", "fly several controllers on the same runs");
@@ -816,6 +839,34 @@ int run_command_line(int argc, char** argv) {
       print_trim(s);
       return kOk;
     }
+    if (margins->parsed()) {
+      margins_options.scenario_file = scenario_file;
+      margins_options.sets = sets;
+      const io::MarginsResult m = io::measure_margins(margins_options);
+      const std::string md = io::margins_markdown(m);
+      bool figures_failed = false;
+      if (!out_dir.empty()) {
+        const app::StopSignalGuard stop_signals;
+        io::OutputFolder folder(out_dir, {"margins", force});
+        io::write_file_atomically(folder.path() / "margins.md", md);
+        io::write_file_atomically(folder.path() / "margins.json", io::margins_json(m));
+        io::write_file_atomically(folder.path() / "loop_response.csv", io::loop_response_csv(m));
+        if (!no_figures) {
+          const io::FigureReport f =
+              io::render_figure_scripts(folder.path() / "figures", io::margins_figure_scripts(m));
+          app::print_figure_message(f.message, folder.path(), out_dir);
+          figures_failed = !f.failed.empty();
+        }
+        folder.publish();
+      }
+      std::fputs(md.c_str(), stdout);
+      for (const io::ChannelLoop& c : m.channels)
+        if (!c.linear())
+          std::fprintf(stderr, "warning: the %s loop does not answer linearly (distortion %s %%)\n",
+                       c.channel.c_str(), io::md_number(100.0 * c.distortion).c_str());
+      if (!out_dir.empty()) std::printf("\noutputs in %s\n", out_dir.string().c_str());
+      return figures_failed ? kFailure : kOk;
+    }
     // The commands that write a folder: everything is read and assembled first (a bad input
     // writes nothing), then the folder is taken, with SIGINT/SIGTERM caught from before its
     // staging folder exists; what they print names the folder once it is published.
@@ -823,6 +874,9 @@ int run_command_line(int argc, char** argv) {
       if (const int refused = refuse_under_launcher("run")) return refused;
       const io::ReadScenario s = io::read_scenario_file(scenario_file, sets);
       std::unique_ptr<sim::Run> assembled = io::assemble(s);
+      std::string margins_section;  // measured before anything is written: a failure writes nothing
+      if (run_margins)
+        margins_section = io::margins_json_member(io::measure_margins({scenario_file, sets}));
       if (out_dir.empty()) out_dir = default_out("", s.scenario, scenario_file);
       const app::StopSignalGuard stop_signals;
       io::OutputFolder folder(out_dir, {"run", force});
@@ -830,7 +884,7 @@ int run_command_line(int argc, char** argv) {
       std::optional<io::FigureRenderer> figures;
       if (!no_figures) figures.emplace();
       const RunSummary r = run_one(s, *assembled, scenario_file, folder.path(), out_dir,
-                                   figures ? &*figures : nullptr);
+                                   figures ? &*figures : nullptr, margins_section);
       std::vector<std::string> failed;
       if (figures) failed = wait_for_figures(*figures, "1 run", start);
       folder.publish();
@@ -893,6 +947,10 @@ int run_command_line(int argc, char** argv) {
   } catch (const io::ScenarioError& e) {
     return print_error(e, kBadInput);
   } catch (const io::OutputFolderRefused& e) {
+    return print_error(e, kBadInput);
+  } catch (const io::MarginsDiverged& e) {
+    return print_error(e, kDiverged);
+  } catch (const io::MarginsError& e) {
     return print_error(e, kBadInput);
   } catch (const app::Interrupted& e) {
     return print_error(e, kInterrupted);

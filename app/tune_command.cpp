@@ -87,7 +87,7 @@ int run_tune_command(const TuneCommand& command) {
     if (command.figures) {
       const io::FigureReport f = io::render_figure_scripts(
           staging / "figures", io::tune_figure_scripts(command.name, command.options, result));
-      if (!f.message.empty()) std::fprintf(stderr, "%s\n", f.message.c_str());
+      print_figure_message(f.message, staging, out);
       figures_failed = !f.failed.empty();
     }
     folder->publish();

@@ -20,6 +20,11 @@
 //! names) become the plant, the autopilot and the reference signals (SI, radians). Every error
 //! is a ParameterError naming the scenario key at fault ("depth.afsmc.alpha1",
 //! "vehicle.coefficients.Zuuds", "current.mu0").
+// Instantiated once, in run.cpp: the tests and timings that fly the loop do not compile it again.
+extern template class afsmc::sim::SampledLoop<afsmc::plants::remus100::Vehicle,
+                                              afsmc::plants::remus100::Autopilot,
+                                              afsmc::plants::remus100::NavigationFilter>;
+
 namespace afsmc::plants::remus100 {
 
 using RemusLoop = sim::SampledLoop<Vehicle, Autopilot, NavigationFilter>;

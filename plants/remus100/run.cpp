@@ -3,6 +3,10 @@
 #include "plants/remus100/plant.hpp"
 #include "plants/remus100/trim_report.hpp"
 
+template class afsmc::sim::SampledLoop<afsmc::plants::remus100::Vehicle,
+                                       afsmc::plants::remus100::Autopilot,
+                                       afsmc::plants::remus100::NavigationFilter>;
+
 namespace afsmc::plants::remus100 {
 
 std::unique_ptr<sim::Run> Remus100Plant::make_run(const Config& c, const sim::SimulationConfig& s) {

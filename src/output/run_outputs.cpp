@@ -150,7 +150,7 @@ std::string spectrum_csv(const sim::Run& run) {
   return out;
 }
 
-std::string metrics_json(const sim::Run& run, const Scenario& s) {
+std::string metrics_json(const sim::Run& run, const Scenario& s, std::string_view margins) {
   const auto& status = run.status();
   std::string out = "{\n";
   JsonMembers top(out, 2);
@@ -203,6 +203,7 @@ std::string metrics_json(const sim::Run& run, const Scenario& s) {
     channel_json(channel, run, c);
     top.member(run.channel(c).name, channel);
   }
+  if (!margins.empty()) top.member("margins", std::string(margins));
   out += "\n}\n";
   return out;
 }
@@ -223,13 +224,13 @@ RunWriter::RunWriter(RunWriter&&) noexcept = default;
 RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
 RunWriter::~RunWriter() = default;
 
-void RunWriter::finish(const sim::Run& run, const Scenario& s) {
+void RunWriter::finish(const sim::Run& run, const Scenario& s, std::string_view margins) {
   if (background_) background_->finish();
   trajectory_->finish();
   write_file_atomically(dir_ / "scenario.resolved.toml", to_toml(s));
   if (const std::string spectrum = spectrum_csv(run); !spectrum.empty())
     write_file_atomically(dir_ / "spectrum.csv", spectrum);
-  write_file_atomically(dir_ / "metrics.json", metrics_json(run, s));
+  write_file_atomically(dir_ / "metrics.json", metrics_json(run, s, margins));
 }
 
 }  // namespace afsmc::io

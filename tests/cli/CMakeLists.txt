@@ -149,10 +149,14 @@ add_test(NAME cli.output_folder
 set_tests_properties(cli.output_folder PROPERTIES TIMEOUT 300)
 # Nothing lost: foreign folders, the working folder, links and long names refused; own folders
 # replaced whole; bad input writes nothing; interrupts leave nothing (issue "Nothing lost").
-add_test(NAME cli.nothing_lost
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost.sh $<TARGET_FILE:afsmc>
-                 ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/nothing_lost)
-set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300 COST 50)
+# Ninety processes that check the file system's state: Release builds only (a minute under the
+# sanitizers; cli.output_folder flies the same publishing code there).
+if(NOT AFSMC_SANITIZE)
+  add_test(NAME cli.nothing_lost
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nothing_lost.sh $<TARGET_FILE:afsmc>
+                   ${PROJECT_SOURCE_DIR}/scenarios/paper-disturbed.toml ${CMAKE_CURRENT_BINARY_DIR}/nothing_lost)
+  set_tests_properties(cli.nothing_lost PROPERTIES TIMEOUT 300 COST 50)
+endif()
 # The study scripts' OUT folders: foreign ones refused, their own replaced whole, nothing left by
 # a failed or interrupted study (scripts/lib/study-folder.sh).
 add_test(NAME cli.study_folder
@@ -175,6 +179,14 @@ endif()
 # ones first, so that a fresh tree's two jobs do not end with one of them alone in a long test.
 set_tests_properties(cli.campaign_thread_determinism cli.sweep scripts.ablation
                      scripts.benchmark_sweeps cli.paper cli.tune cli.output_folder PROPERTIES COST 20)
+
+# Margins: the table per channel; a bad option refused naming it (docs/margins.md).
+add_test(NAME cli.margins_table
+         COMMAND ${expect} 0 "\\| cart \\| [0-9.]+ dB at [0-9.]+ rad/s \\| .* \\| [0-9.]+° at .* \\| 0\\.0[0-9]+ s \\|"
+                 $<TARGET_FILE:afsmc> margins cart-pole-flight-ready --record-s 20)
+add_test(NAME cli.margins_bad_option
+         COMMAND ${expect} 2 "--amplitude 0.9: must be above 0 and at most 0.5"
+                 $<TARGET_FILE:afsmc> margins cart-pole-flight-ready --amplitude 0.9)
 
 # The shipped scenarios by name: listed by `afsmc scenarios`, taken by a bare name from any folder.
 add_test(NAME cli.scenarios_lists_the_shipped

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # outputs_documented.sh AFSMC SOURCE_DIR WORKDIR: every column and key the commands write is
 # listed in docs/outputs.md (as `name`), so that the page cannot fall behind the program. Runs
-# every built-in law, a comparison and a small campaign, collects the names of trajectory.csv,
+# every built-in law, a comparison, a small campaign and the margins, collects the names of trajectory.csv,
 # metrics.json, comparison.csv/json, runs.csv, envelope.csv and summary.json, and looks each up.
 # A law's parameters in metrics.json are its scenario keys: they may be documented in
 # docs/scenarios.md (the key reference) instead.
@@ -29,6 +29,10 @@ flies "$afsmc" compare "$scenario" --controllers afsmc,smc "${short[@]}" --out c
   fail "compare"
 "$afsmc" campaign "$scenario" --runs 3 --threads 1 "${short[@]}" --out campaign \
   --vary 'vehicle.fin_coefficient_factor=uniform(1,2)' > /dev/null || fail "campaign"
+"$afsmc" margins "$src/scenarios/cart-pole-flight-ready.toml" --record-s 20 --out margins > /dev/null ||
+  fail "margins"
+flies "$afsmc" run "$src/scenarios/cart-pole-flight-ready.toml" --margins --no-figures \
+  --set simulation.duration_s=2 --out margins-run > /dev/null || fail "run --margins"
 
 /usr/bin/python3 - "$src/docs/outputs.md" "$src/docs/scenarios.md" <<'EOF' || exit 1
 import csv, glob, json, re, sys
@@ -94,6 +98,10 @@ check(header("campaign/envelope.csv"), "envelope.csv")
 s = json.load(open("campaign/summary.json"))
 names = keys(s, set())
 check(names, "summary.json")
+check(header("margins/loop_response.csv"), "loop_response.csv")
+check(keys(json.load(open("margins/margins.json")), set()) - {"cart"}, "margins.json")
+check(keys(json.load(open("margins-run/metrics.json"))["margins"], set()) - {"cart"},
+      "metrics.json margins")
 
 if missing:
     print("not in docs/outputs.md:\n  " + "\n  ".join(missing))

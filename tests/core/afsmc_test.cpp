@@ -116,9 +116,11 @@ TEST_P(LyapunovSign, VIsNonIncreasingAndSConverges) {
   // (β·s·b̃ᵀw from the plant and from Eq. (54)) leave an O(Ts) residue: it must vanish with Ts.
   EXPECT_GT(r.compared, 100);
   EXPECT_LT(r.max_vdot_error, 0.1);
+#ifndef AFSMC_SANITIZED_BUILD  // 600 000 steps that check a number, not memory: Release builds only
   const LoopResult fine = run_loop(plant, p, 1.5, 15.0, 2.5e-5);
   EXPECT_LT(fine.max_vdot_error, r.max_vdot_error / 3.0);
   EXPECT_LE(fine.max_excess, 1e-12);
+#endif
 }
 
 INSTANTIATE_TEST_SUITE_P(BothControlDirections, LyapunovSign, ::testing::Values(2.0, -1.5));

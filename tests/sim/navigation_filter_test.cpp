@@ -166,6 +166,11 @@ TEST(NavigationFilter, KalmanLogsItsDisturbances) {
 // the sensor that measures it: RMS error over the last 100 s below 70 % of the sensor's noise
 // (the yaw rate's is the largest, ≈ 57 %: the plant's fins are twice the filter's model).
 TEST(NavigationFilter, EstimatesBeatTheSensorsInTheLoop) {
+#ifdef AFSMC_SANITIZED_BUILD
+  // Two 200 s flights that check numbers; the stored summary of noisy-sensors.toml and the
+  // no-allocation cases fly both filters under the sanitizers.
+  GTEST_SKIP() << "a whole flight's statistics: Release builds only";
+#endif
   const std::vector<std::string> noise{"sensors.z_m=0.02", "sensors.theta_deg=0.1",
                                        "sensors.q_deg_s=0.2", "sensors.psi_deg=0.1",
                                        "sensors.r_deg_s=0.2"};

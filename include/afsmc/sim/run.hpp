@@ -52,6 +52,11 @@ class Run {
   //! Keeps (default) or skips the actuator spectra (spectrum()): a campaign that writes no run
   //! folder skips them. Before the first step only: std::logic_error after.
   virtual void keep_spectra(bool on) = 0;
+  //! Breaks the loop at a channel's command (SampledLoop::break_loop, sim::LoopBreak); before
+  //! the first step only.
+  virtual void break_loop(LoopBreak b) = 0;
+  //! The broken loop's record; none when the loop is closed.
+  [[nodiscard]] virtual const LoopBreak* loop_break() const noexcept = 0;
   //! The rows kept by record(); empty without it.
   [[nodiscard]] virtual const Trajectory& trajectory() const noexcept = 0;
   //! The columns of a logged row, in order.
@@ -111,6 +116,8 @@ class LoopRun final : public Run {
   void attach(RowSink& sink) override { loop_.attach(sink); }
   const Trajectory& record() override { return loop_.record(); }
   void keep_spectra(bool on) override { loop_.keep_spectra(on); }
+  void break_loop(LoopBreak b) override { loop_.break_loop(std::move(b)); }
+  [[nodiscard]] const LoopBreak* loop_break() const noexcept override { return loop_.loop_break(); }
   [[nodiscard]] const Trajectory& trajectory() const noexcept override {
     return loop_.trajectory();
   }

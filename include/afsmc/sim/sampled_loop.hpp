@@ -22,6 +22,7 @@
 #include "afsmc/sim/channel_metrics.hpp"
 #include "afsmc/sim/channel_spec.hpp"
 #include "afsmc/sim/estimator.hpp"
+#include "afsmc/sim/loop_break.hpp"
 #include "afsmc/sim/loop_timing.hpp"
 #include "afsmc/sim/row_sink.hpp"
 #include "afsmc/sim/run_status.hpp"
@@ -188,7 +189,7 @@ class SampledLoop {
     for (std::size_t c = 0; c < C; ++c)
       r[c] = sample(references_[c], t);
     const auto estimate = estimator_.estimate(plant_.measure(x_), actuators());
-    const auto command = autopilot_.step(t, estimate, r, timing_.Ts);
+    auto command = autopilot_.step(t, estimate, r, timing_.Ts);
     if (!all_finite(command)) return stop(t, non_finite_command(command));
     if (k_ % timing_.log_every == 0 || k_ == timing_.steps) {
       // A non-finite value is never data: the run ends at the last finite row.
@@ -203,6 +204,7 @@ class SampledLoop {
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c)
         sliding_[c]->update(t, timing_.Ts, autopilot_.sliding(c));
+    if (loop_break_) inject(command);
 
     if (k_ == timing_.steps) {
       status_ = {RunStatus::Code::finished, t, {}};
@@ -221,6 +223,28 @@ class SampledLoop {
     const char* why = x_.allFinite() ? plant_.divergence(x_) : "the state is not finite";
     if (why != nullptr) status_ = {RunStatus::Code::diverged, status_.t, why};
     return status_.code == RunStatus::Code::running;
+  }
+
+  //! Breaks the loop at channel b.channel's command (sim::LoopBreak): from the first step on,
+  //! b.injected[k] is added to the command computed at t_k (after it is logged: the log keeps
+  //! the autopilot's), and both are recorded in loop_break(). Before the first step only
+  //! (std::logic_error after); std::invalid_argument for a channel out of range or an injected
+  //! signal that is not N + 1 finite samples.
+  void break_loop(LoopBreak b) {
+    if (k_ != 0) throw std::logic_error("SampledLoop::break_loop: the run has started");
+    const auto n = static_cast<std::size_t>(timing_.steps + 1);
+    if (b.channel >= C) throw std::invalid_argument("SampledLoop::break_loop: no such channel");
+    if (b.injected.size() != n || !std::all_of(b.injected.begin(), b.injected.end(),
+                                               [](double d) { return std::isfinite(d); }))
+      throw std::invalid_argument(
+          "SampledLoop::break_loop: the injected signal must be N + 1 finite samples");
+    b.computed.assign(n, 0.0);
+    b.applied.assign(n, 0.0);
+    loop_break_ = std::move(b);
+  }
+  //! The broken loop's record; none when the loop is closed.
+  [[nodiscard]] const LoopBreak* loop_break() const noexcept {
+    return loop_break_ ? &*loop_break_ : nullptr;
   }
 
   //! Runs to the end; `progress(fraction)` is called about every 1 % of the run.
@@ -325,6 +349,21 @@ class SampledLoop {
     return u;
   }
 
+  // u_p,k = u_c,k + d_k on the broken channel, both recorded (break_loop).
+  template <class Command>
+  void inject(Command& command) noexcept {
+    LoopBreak& b = *loop_break_;
+    const auto k = static_cast<std::size_t>(k_);
+    double* u = nullptr;
+    if constexpr (std::is_arithmetic_v<Command>)
+      u = &command;
+    else
+      u = &command(static_cast<Eigen::Index>(b.channel));
+    b.computed[k] = *u;
+    *u += b.injected[k];
+    b.applied[k] = *u;
+  }
+
   // Ends the run as diverged at t with `why` (the one allocation of such a run); false.
   bool stop(double t, std::string why) noexcept {
     status_ = {RunStatus::Code::diverged, t, std::move(why)};
@@ -383,6 +422,7 @@ class SampledLoop {
   Trajectory recorded_;
   bool recording_ = false;
   bool spectra_on_ = true;
+  std::optional<LoopBreak> loop_break_;
 };
 
 }  // namespace afsmc::sim

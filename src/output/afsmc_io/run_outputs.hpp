@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "afsmc/scenario.hpp"
@@ -17,8 +18,10 @@ namespace afsmc::io {
 [[nodiscard]] std::string trajectory_csv(const Trajectory& trajectory);
 
 //! metrics.json: the run's status; per channel its law (controller, parameters, final adapted
-//! values, outer loop), its unit and metrics.
-[[nodiscard]] std::string metrics_json(const sim::Run& run, const Scenario& scenario);
+//! values, outer loop), its unit and metrics; with `margins` (a JSON object: `afsmc run
+//! --margins`), a "margins" section.
+[[nodiscard]] std::string metrics_json(const sim::Run& run, const Scenario& scenario,
+                                       std::string_view margins = {});
 
 //! spectrum.csv: the frequency f_hz of each bin, then per channel the density of its actual
 //! actuator (sim::Run::spectrum), psd_ACTUATOR_UNIT2_per_hz (degrees for radians). Empty (no
@@ -57,9 +60,9 @@ class RunWriter {
   ~RunWriter();
 
   //! After the run: completes trajectory.csv, writes spectrum.csv (when there is one),
-  //! metrics.json and scenario.resolved.toml.
+  //! metrics.json (with `margins`, its "margins" section) and scenario.resolved.toml.
   //! std::runtime_error naming a file it could not write (e.g. the disk is full).
-  void finish(const sim::Run& run, const Scenario& scenario);
+  void finish(const sim::Run& run, const Scenario& scenario, std::string_view margins = {});
 
  private:
   std::filesystem::path dir_;
