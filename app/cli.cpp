@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -23,10 +25,13 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "afsmc/text/did_you_mean.hpp"
@@ -76,6 +81,118 @@ constexpr const char* kExitStatusHelp =
     "  130  interrupted by SIGINT or SIGTERM: run, compare and paper publish nothing; campaign\n"
     "       and sweep publish the runs completed, marked interrupted\n"
     "Docs: docs/outputs.md (every file, column and key), docs/scenarios.md (every key).";
+
+// Each command's examples and docs, the end of its --help (afsmc help COMMAND); every example
+// names a shipped scenario (tests/cli: cli.help_examples_fly runs the quick ones).
+constexpr std::pair<std::string_view, std::string_view> kCommandExamples[] = {
+    {"run",
+     "Examples:\n"
+     "  afsmc run paper-nominal                       # a shipped scenario by its name\n"
+     "  afsmc run robust-disturbed --set depth.k1=0.2 --out out/k1\n"
+     "  afsmc run cart-pole-flight-ready --margins    # + each loop's margins in metrics.json\n"
+     "Docs: docs/outputs.md (the folder), docs/scenarios.md (the keys), docs/figures.md.\n"},
+    {"check",
+     "Examples:\n"
+     "  afsmc check cart-pole --set cart.k=[6]        # the scenario resolved, every key\n"
+     "Docs: docs/scenarios.md.\n"},
+    {"schema",
+     "Examples:\n"
+     "  afsmc schema depth.afsmc                      # the keys under [depth.afsmc]\n"
+     "  afsmc schema cart.smc                         # a benchmark's keys (its plant found)\n"
+     "  afsmc schema --plant cart_pole --format toml  # an annotated scenario file\n"
+     "Docs: docs/scenarios.md (the key reference).\n"},
+    {"scenarios",
+     "Examples:\n"
+     "  afsmc scenarios                               # then: afsmc run NAME\n"
+     "Docs: docs/scenarios.md.\n"},
+    {"trim",
+     "Examples:\n"
+     "  afsmc trim                                    # the canonical vehicle\n"
+     "  afsmc trim --set vehicle.coefficients.B=308   # a heavier buoyancy\n"
+     "Docs: docs/plant.md.\n"},
+    {"margins",
+     "Examples:\n"
+     "  afsmc margins cart-pole-flight-ready --amplitude 0.002\n"
+     "  afsmc margins flight-ready --out out/margins  # + margins.json, CSV, Bode figures\n"
+     "Docs: docs/margins.md.\n"},
+    {"compare",
+     "Examples:\n"
+     "  afsmc compare robust-disturbed --controllers afsmc,smc\n"
+     "  afsmc compare robust-disturbed --controllers afsmc,smc --realizations 20\n"
+     "Docs: docs/baselines.md, docs/outputs.md.\n"},
+    {"paper",
+     "Examples:\n"
+     "  afsmc paper                                   # the four cases of Section 5, figures\n"
+     "Docs: docs/results.md, docs/figures.md.\n"},
+    {"campaign",
+     "Examples:\n"
+     "  afsmc campaign paper-disturbed --runs 100 --vary "
+     "'vehicle.fin_coefficient_factor=uniform(1,2.5)'\n"
+     "Docs: docs/campaigns.md.\n"},
+    {"sweep",
+     "Examples:\n"
+     "  afsmc sweep robust-disturbed --controllers afsmc,smc --grid "
+     "vehicle.fin_coefficient_factor=0.5:2:4\n"
+     "Docs: docs/campaigns.md.\n"},
+    {"tune",
+     "Examples:\n"
+     "  afsmc tune robust-disturbed --controller smc --tune heading.smc.delta=0.1:5 --budget 30\n"
+     "Docs: docs/tuning.md.\n"},
+    {"help",
+     "Examples:\n"
+     "  afsmc help run\n"},
+};
+
+// The command `name` of `app`; null when it has none.
+CLI::App* subcommand(CLI::App& app, std::string_view name) {
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == name) return sub;
+  return nullptr;
+}
+
+// The terminal's width in characters (COLUMNS, else the terminal's, else 100).
+int terminal_width() {
+  if (const char* c = std::getenv("COLUMNS")) {
+    int w = 0;
+    const std::string_view v(c);
+    if (std::from_chars(v.data(), v.data() + v.size(), w).ec == std::errc() && w > 0) return w;
+  }
+  winsize ws{};
+  if (::ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) return ws.ws_col;
+  return 100;
+}
+
+// `afsmc schema PREFIX`: the keys under PREFIX, of `plant` (empty: the first plant that has
+// any); exit 2 naming the tables when none has.
+int print_schema_keys(const std::string& prefix, const std::string& plant) {
+  std::vector<std::string> tables;
+  for (const PlantId id : kPlantIds) {
+    const std::string name(kPlants.name(id));
+    if (!plant.empty() && name != plant) continue;
+    const std::string text = io::schema_text(id, prefix, terminal_width());
+    if (!text.empty()) {
+      std::printf("plant = \"%s\"\n\n%s", name.c_str(), text.c_str());
+      return kOk;
+    }
+    for (const std::string& t : io::schema_tables(id))
+      if (!t.empty() && std::find(tables.begin(), tables.end(), t) == tables.end())
+        tables.push_back(t);
+  }
+  const std::string hint = did_you_mean(prefix, tables);
+  const std::string where = plant.empty() ? "" : " for plant = \"" + plant + "\"";
+  std::vector<std::string> tops;  // the top-level tables, when there is no suggestion
+  for (const std::string& t : tables) {
+    const std::string top = t.substr(0, t.find('.'));
+    if (std::find(tops.begin(), tops.end(), top) == tops.end()) tops.push_back(top);
+  }
+  std::fprintf(stderr, "error: afsmc schema %s: no key starts with '%s'%s%s\n", prefix.c_str(),
+               prefix.c_str(), where.c_str(),
+               hint.empty() ? fmt::format(" (the tables: {}; `afsmc schema` prints every key)",
+                                          fmt::join(tops, ", "))
+                                  .c_str()
+                            : fmt::format("; did you mean '{}'?", hint).c_str());
+  return kBadInput;
+}
 
 // Progress on stderr, only for runs that take longer than a second.
 struct Progress {
@@ -467,6 +584,11 @@ int run_command_line(int argc, char** argv) {
   auto* schema = app.add_subcommand("schema",
                                     "print every scenario key: type, unit, default, "
                                     "accepted values, meaning");
+  std::string schema_prefix;
+  schema->add_option("prefix", schema_prefix,
+                     "only the keys whose dotted path starts with it (depth.afsmc, vehicle.fin), "
+                     "as text for the terminal; the plant is the first that has them unless "
+                     "--plant says");
   schema->add_option("--format", schema_format, "md (Markdown tables) or toml (annotated file)")
       ->check(CLI::IsMember({"md", "toml"}))
       ->capture_default_str();
@@ -543,6 +665,8 @@ int run_command_line(int argc, char** argv) {
   paper->add_option("--scenarios", scenario_dir, "where the shipped scenarios are");
   paper->add_flag("--no-figures", no_figures, "write the data only");
   paper->add_flag("--force", force, force_doc);
+  std::vector<std::string> paper_sets;  // refused: the paper's cases fly as written
+  paper->add_option("--set", paper_sets, "not taken: the paper's cases fly as written");
 
   app::CampaignCommand campaign_args;
   auto* campaign = app.add_subcommand(
@@ -658,6 +782,15 @@ int run_command_line(int argc, char** argv) {
   tune->add_flag("--no-figures", tune_no_figures, "write the data only");
   tune->add_flag("--force", tune_args.force, force_doc);
 
+  std::string help_command;
+  auto* help = app.add_subcommand("help", "print a command's help, with examples: afsmc help run");
+  help->add_option("command", help_command, "the command (none: the list of commands)");
+
+  // Every command's help ends with examples, its docs and the exit statuses.
+  for (const auto& [name, examples] : kCommandExamples)
+    if (CLI::App* sub = subcommand(app, name))
+      sub->footer(std::string(examples) + "\n" + kExitStatusHelp);
+
   // An unknown command gets a suggestion (CLI11 would only say it was not expected).
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
@@ -680,6 +813,34 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
+  }
+  if (help->parsed()) {
+    if (help_command.empty()) {
+      std::fputs(app.help().c_str(), stdout);
+      return kOk;
+    }
+    const CLI::App* sub = subcommand(app, help_command);
+    if (sub == nullptr || sub == help) {
+      std::vector<std::string> names;
+      for (const CLI::App* s : app.get_subcommands({}))
+        if (s != help) names.push_back(s->get_name());
+      const std::string hint = did_you_mean(help_command, names);
+      std::fprintf(stderr, "error: afsmc help %s: '%s' is not a command%s (the commands: %s)\n",
+                   help_command.c_str(), help_command.c_str(),
+                   hint.empty() ? "" : fmt::format("; did you mean '{}'?", hint).c_str(),
+                   fmt::format("{}", fmt::join(names, ", ")).c_str());
+      return kBadInput;
+    }
+    std::fputs(sub->help().c_str(), stdout);
+    return kOk;
+  }
+  if (paper->parsed() && !paper_sets.empty()) {
+    std::fprintf(stderr,
+                 "error: afsmc paper --set %s: the paper's cases fly as written and take no "
+                 "--set; run or compare a case with it instead (afsmc run paper-disturbed --set "
+                 "%s)\n",
+                 paper_sets.front().c_str(), paper_sets.front().c_str());
+    return kBadInput;
   }
 
   // The overlays' values go before the command line's own --set arguments.
@@ -819,6 +980,8 @@ int run_command_line(int argc, char** argv) {
       return kOk;
     }
     if (schema->parsed()) {
+      if (!schema_prefix.empty())
+        return print_schema_keys(schema_prefix, schema->count("--plant") > 0 ? schema_plant : "");
       if (list_plants) {
         for (const schema::Choice& c : Plants::choices)
           std::printf("%.*s\n", static_cast<int>(c.name.size()), c.name.data());

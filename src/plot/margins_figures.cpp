@@ -70,9 +70,10 @@ std::string figure(const MarginsResult& r, const ChannelLoop& c) {
   body += "  set ylabel 'loop phase ∠L(jω) [°]'\n  unset arrow\n  unset label\n";
   std::string lines;
   int n = 0;
-  for (double k = std::floor((lo + 180.0) / 360.0) - 1; k <= std::ceil((hi + 180.0) / 360.0) + 1;
-       k += 1.0) {
-    const double v = -180.0 + 360.0 * k;
+  const auto first = static_cast<long>(std::floor((lo + 180.0) / 360.0)) - 1,
+             last = static_cast<long>(std::ceil((hi + 180.0) / 360.0)) + 1;
+  for (long k = first; k <= last; ++k) {
+    const double v = -180.0 + 360.0 * static_cast<double>(k);
     if (v < lo - 90.0 || v > hi + 90.0) continue;
     lines += fmt::format(", \\\n       {} with lines ls 4 notitle", gp::number(v));
     body += fmt::format(

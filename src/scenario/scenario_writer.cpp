@@ -2,6 +2,7 @@
 // and annotated TOML), both from the keys' declarations (schema::Visitor).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -348,12 +349,74 @@ std::string schema_toml(PlantId plant) {
   return out;
 }
 
-std::string schema_markdown(PlantId plant) {
+namespace {
+
+std::vector<Section> key_sections(PlantId plant) {
   Scenario s;
   s.plant = plant;
   std::vector<Section> sections{{"", "top level", {}}};
   DocCollector d(sections, 0);
   describe(d, s);
+  return sections;
+}
+
+// `text` in lines of at most `width` characters (counted as UTF-8 code points), each after
+// `indent` spaces.
+std::string wrapped(std::string_view text, std::size_t indent, std::size_t width) {
+  const auto length = [](std::string_view w) {
+    return static_cast<std::size_t>(std::count_if(
+        w.begin(), w.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  };
+  std::string out(indent, ' ');
+  std::size_t column = indent;
+  for (const std::string& word : split(text, ' ')) {
+    if (word.empty()) continue;
+    if (column > indent && column + 1 + length(word) > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    }
+    if (column > indent) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += length(word);
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::vector<std::string> schema_tables(PlantId plant) {
+  std::vector<std::string> tables;
+  for (const Section& section : key_sections(plant))
+    if (!section.rows.empty()) tables.push_back(section.path);
+  return tables;
+}
+
+std::string schema_text(PlantId plant, std::string_view prefix, int width) {
+  const auto w = static_cast<std::size_t>(std::max(width, 40));
+  std::string out;
+  for (const Section& section : key_sections(plant)) {
+    std::string rows;
+    for (const KeyRow& r : section.rows) {
+      const std::string path = section.path.empty() ? r.key : section.path + "." + r.key;
+      if (!path.starts_with(prefix)) continue;
+      rows += fmt::format("  {}  {}{}, default {}, accepted {}\n", path, r.type,
+                          r.unit.empty() ? "" : " [" + r.unit + "]", r.default_value, r.accepted);
+      rows += wrapped(r.doc, 6, w);
+    }
+    if (rows.empty()) continue;
+    out += (out.empty() ? "" : "\n") +
+           (section.path.empty() ? std::string("top level")
+                                 : "[" + section.path + "]: " + section.doc) +
+           "\n" + rows;
+  }
+  return out;
+}
+
+std::string schema_markdown(PlantId plant) {
+  const std::vector<Section> sections = key_sections(plant);
   std::string out;
   for (const Section& section : sections) {
     if (section.rows.empty()) continue;

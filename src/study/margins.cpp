@@ -133,20 +133,20 @@ MarginsResult measure_margins(const MarginsOptions& o) {
   return result;
 }
 
-std::vector<double> loop_phase_deg(const ChannelLoop& c) {
+std::vector<double> loop_phase_deg(const ChannelLoop& loop) {
   std::vector<double> phase;
-  for (std::size_t i = 0; i < c.loop.size(); ++i) {
-    double p = std::arg(c.loop[i]) * kDeg;
+  for (std::size_t i = 0; i < loop.loop.size(); ++i) {
+    double p = std::arg(loop.loop[i]) * kDeg;
     if (i > 0) p -= 360.0 * std::round((p - phase.back()) / 360.0);
     phase.push_back(p);
   }
   if (phase.empty()) return phase;
   // The phase where it is read: at the gain crossover (interpolated in log ω), else the first.
   double at = phase.front();
-  const double wc = c.margins.crossover;
-  for (std::size_t i = 0; std::isfinite(wc) && i + 1 < c.omega.size(); ++i)
-    if (c.omega[i] <= wc && wc <= c.omega[i + 1]) {
-      const double f = std::log(wc / c.omega[i]) / std::log(c.omega[i + 1] / c.omega[i]);
+  const double wc = loop.margins.crossover;
+  for (std::size_t i = 0; std::isfinite(wc) && i + 1 < loop.omega.size(); ++i)
+    if (loop.omega[i] <= wc && wc <= loop.omega[i + 1]) {
+      const double f = std::log(wc / loop.omega[i]) / std::log(loop.omega[i + 1] / loop.omega[i]);
       at = phase[i] + f * (phase[i + 1] - phase[i]);
     }
   const double shift = -360.0 * std::ceil(at / 360.0);  // at + shift ∈ (−360°, 0°]
@@ -155,9 +155,9 @@ std::vector<double> loop_phase_deg(const ChannelLoop& c) {
   return phase;
 }
 
-std::string injection_words(const ChannelLoop& c) {
-  if (c.actuator_unit == "rad") return md_number(c.rms * kDeg) + "°";
-  return md_number(c.rms) + " " + c.actuator_unit;
+std::string injection_words(const ChannelLoop& loop) {
+  if (loop.actuator_unit == "rad") return md_number(loop.rms * kDeg) + "°";
+  return md_number(loop.rms) + " " + loop.actuator_unit;
 }
 
 std::string margins_markdown(const MarginsResult& r) {

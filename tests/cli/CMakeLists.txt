@@ -188,6 +188,26 @@ add_test(NAME cli.margins_bad_option
          COMMAND ${expect} 2 "--amplitude 0.9: must be above 0 and at most 0.5"
                  $<TARGET_FILE:afsmc> margins cart-pole-flight-ready --amplitude 0.9)
 
+# The CLI teaches itself: every command's help with examples (the quick ones run), afsmc help
+# COMMAND, afsmc schema PREFIX, and the messages that name what would be accepted.
+if(NOT AFSMC_SANITIZE)  # flights and figures that check what is printed: Release builds only
+  add_test(NAME cli.help_examples
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/help_examples.sh $<TARGET_FILE:afsmc>
+                   ${CMAKE_CURRENT_BINARY_DIR}/help_examples)
+endif()
+add_test(NAME cli.help_of_an_unknown_command
+         COMMAND ${expect} 2 "afsmc help rn: 'rn' is not a command; did you mean 'run'\\?"
+                 $<TARGET_FILE:afsmc> help rn)
+add_test(NAME cli.schema_prefix
+         COMMAND ${expect} 0 "^  cart\\.smc\\.delta  number"
+                 $<TARGET_FILE:afsmc> schema cart.smc)
+add_test(NAME cli.schema_prefix_unknown
+         COMMAND ${expect} 2 "no key starts with 'dpth.afsmc'; did you mean 'depth.afsmc'\\?"
+                 $<TARGET_FILE:afsmc> schema dpth.afsmc)
+add_test(NAME cli.paper_takes_no_set
+         COMMAND ${expect} 2 "the paper's cases fly as written and take no --set; run or compare a case with it instead"
+                 $<TARGET_FILE:afsmc> paper --set depth.k1=1)
+
 # The shipped scenarios by name: listed by `afsmc scenarios`, taken by a bare name from any folder.
 add_test(NAME cli.scenarios_lists_the_shipped
          COMMAND ${expect} 0 "flight-ready +remus100 +A flight-ready loop" $<TARGET_FILE:afsmc> scenarios)

@@ -76,8 +76,10 @@ struct StabilityMargins {
     }
     // Phase crossovers: (∠L + 180°)/360° through a whole number.
     const double q0 = (phi[i] + 180.0) / 360.0, q1 = (phi[i + 1] + 180.0) / 360.0;
-    for (double k = std::ceil(std::min(q0, q1)); k <= std::max(q0, q1) && q0 != q1; k += 1.0) {
-      const double f = (k - q0) / (q1 - q0);
+    const auto first = static_cast<long>(std::ceil(std::min(q0, q1))),
+               last = static_cast<long>(std::floor(std::max(q0, q1)));
+    for (long k = first; k <= last && q0 != q1; ++k) {
+      const double f = (static_cast<double>(k) - q0) / (q1 - q0);
       const double gm = -20.0 * (g[i] + f * (g[i + 1] - g[i])) / std::log(10.0);
       if (gm > 0 && gm < m.gain_margin_db) {
         m.gain_margin_db = gm;

@@ -121,6 +121,14 @@ struct ReadScenario {
 //! as Markdown (the key references of docs/scenarios.md and docs/plants.md) or as an annotated TOML
 //! file.
 [[nodiscard]] std::string schema_markdown(PlantId plant = PlantId{});
+//! The keys of a scenario of `plant` whose dotted path starts with `prefix` ("depth.afsmc",
+//! "vehicle.fin"), as plain text for a terminal `width` characters wide: per key its path,
+//! type, unit, default and accepted values, then its meaning wrapped below. Empty when no key
+//! matches.
+[[nodiscard]] std::string schema_text(PlantId plant, std::string_view prefix, int width = 100);
+//! The tables of a scenario of `plant` (dotted paths, "" for the top level): what a prefix can
+//! start with.
+[[nodiscard]] std::vector<std::string> schema_tables(PlantId plant);
 [[nodiscard]] std::string schema_toml(PlantId plant = PlantId{});
 
 }  // namespace afsmc::io
