@@ -89,17 +89,17 @@ constexpr std::pair<std::string_view, std::string_view> kCommandExamples[] = {
      "Examples:\n"
      "  afsmc run paper-nominal                       # a shipped scenario by its name\n"
      "  afsmc run robust-disturbed --set depth.k1=0.2 --out out/k1\n"
-     "  afsmc run cart-pole-flight-ready --margins    # + each loop's margins in metrics.json\n"
+     "  afsmc run robust-nominal --margins            # + each loop's margins in metrics.json\n"
      "Docs: docs/outputs.md (the folder), docs/scenarios.md (the keys), docs/figures.md.\n"},
     {"check",
      "Examples:\n"
-     "  afsmc check cart-pole --set cart.k=[6]        # the scenario resolved, every key\n"
+     "  afsmc check paper-nominal --set depth.k1=0.2  # the scenario resolved, every key\n"
      "Docs: docs/scenarios.md.\n"},
     {"schema",
      "Examples:\n"
      "  afsmc schema depth.afsmc                      # the keys under [depth.afsmc]\n"
-     "  afsmc schema cart.smc                         # a benchmark's keys (its plant found)\n"
-     "  afsmc schema --plant cart_pole --format toml  # an annotated scenario file\n"
+     "  afsmc schema --list-plants                    # the plants; then --plant NAME\n"
+     "  afsmc schema --format toml                    # an annotated scenario file\n"
      "Docs: docs/scenarios.md (the key reference).\n"},
     {"scenarios",
      "Examples:\n"
@@ -112,8 +112,8 @@ constexpr std::pair<std::string_view, std::string_view> kCommandExamples[] = {
      "Docs: docs/plant.md.\n"},
     {"margins",
      "Examples:\n"
-     "  afsmc margins cart-pole-flight-ready --amplitude 0.002\n"
-     "  afsmc margins flight-ready --out out/margins  # + margins.json, CSV, Bode figures\n"
+     "  afsmc margins robust-nominal                  # the table\n"
+     "  afsmc margins robust-nominal --out out/margins  # + margins.json, CSV, Bode figures\n"
      "Docs: docs/margins.md.\n"},
     {"compare",
      "Examples:\n"
