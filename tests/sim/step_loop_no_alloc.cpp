@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "afsmc/sim/loop_break.hpp"
 #include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/csv_writer.hpp"
 #include "afsmc_io/envelope.hpp"
@@ -24,6 +28,7 @@ struct Case {
   const char* scenario;
   std::vector<std::string> sets;
   std::vector<std::string> envelope = {"z", "psi"};  //!< the columns a campaign's envelope takes
+  bool broken = false;  //!< the loop broken at its first channel's command (afsmc margins)
 };
 
 std::string describe(const Case& c) {
@@ -46,6 +51,12 @@ TEST_P(StepLoop, AllocatesNothingFromTheFirstStepToTheEnd) {
   sets.emplace_back("simulation.duration_s=30");
   const auto file = std::filesystem::path(AFSMC_SOURCE_DIR) / "scenarios" / c.scenario;
   const auto sim = afsmc::io::prepare_run(file, sets);
+  if (c.broken) {
+    afsmc::sim::LoopBreak b;
+    for (std::int64_t k = 0; k <= sim->control_steps(); ++k)
+      b.injected.push_back(0.001 * std::sin(0.1 * static_cast<double>(k)));
+    sim->break_loop(std::move(b));
+  }
   // Every sink a command attaches streams without allocating: the trajectory.csv writer, the
   // campaign's envelope sampler, the comparison's digest; and the in-memory record.
   // One file per case and process: CTest runs the cases in parallel.
@@ -119,7 +130,9 @@ INSTANTIATE_TEST_SUITE_P(
              "cart-pole-flight-ready.toml",
              {"cart.sensors.rate_hz=50"},
              {"x", "theta"}},
-        Case{"tora_flight_ready", "tora-flight-ready.toml", {}, {"xi"}}),
+        Case{"tora_flight_ready", "tora-flight-ready.toml", {}, {"xi"}},
+        // the loop broken at the stern planes' command, as afsmc margins breaks it
+        Case{"loop_broken", "flight-ready.toml", {}, {"z", "psi"}, true}),
     [](const ::testing::TestParamInfo<Case>& param_info) {
       return std::string(param_info.param.name);
     });
