@@ -30,13 +30,14 @@ from os import PathLike
 from typing import Any, Union
 
 from . import _afsmc
-from ._afsmc import CampaignError, ParameterError, ScenarioError, core
+from ._afsmc import CampaignError, MarginsError, ParameterError, ScenarioError, core
 
 __version__: str = _afsmc.__version__
 
 __all__ = [
     "CampaignError",
     "CampaignResult",
+    "MarginsError",
     "ParameterError",
     "Result",
     "Scenario",
@@ -47,6 +48,7 @@ __all__ = [
     "compare",
     "core",
     "load_scenario",
+    "margins",
     "run",
     "__version__",
 ]
@@ -440,6 +442,30 @@ def campaign(scenario: Union[Scenario, str, PathLike], runs: int = 0, vary: Any 
         error.campaign = result
         raise error
     return result
+
+
+def margins(scenario: Union[Scenario, str, PathLike], overrides: Overrides = None,
+            record_s: float = 100.0, frequencies: int = 40, amplitude: float = 0.01) -> dict:
+    """Each channel's loop broken at its actuator command and measured with a multisine about
+    where the scenario ends, as ``afsmc margins`` does (docs/margins.md): a dict with
+    ``scenario``, ``control_period_s``, ``injection_start_s``, ``record_s`` and ``channels``, per
+    channel ``omega_rad_s`` and ``loop`` (numpy arrays: ω and the complex L(jω)), ``distortion``,
+    ``linear`` and the margins of margins.json (``phase_margin_deg``, ``delay_margin_s``, …;
+    ``inf`` where no crossover defines one). Bad options raise :class:`MarginsError`, a bad
+    scenario :class:`ScenarioError`.
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        scenario = scenario.with_overrides(overrides)
+    args = (scenario.overrides, float(record_s), operator.index(frequencies), float(amplitude))
+    if os.path.isfile(scenario.source):
+        return _afsmc.margins(scenario.source, *args)
+    with tempfile.TemporaryDirectory() as d:  # a scenario from a text: a file of its own
+        path = os.path.join(d, (scenario.name or "scenario") + ".toml")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(scenario._text)
+        return _afsmc.margins(path, *args)
 
 
 class Comparison:

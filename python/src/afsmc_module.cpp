@@ -2,6 +2,7 @@
 // the same reader as the CLI (afsmc_io/scenario_file.hpp), runs are the same sim::Run the CLI
 // flies (io::assemble), and the trajectory is the run's own in-memory log (sim::Run::record),
 // handed to numpy without a copy. The Pythonic layer is python/afsmc/__init__.py.
+#include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -11,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -35,6 +37,7 @@
 #include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/compare.hpp"
 #include "afsmc_io/comparison_plan.hpp"
+#include "afsmc_io/margins.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "plants/remus100/remus100.hpp"
@@ -809,5 +812,55 @@ PYBIND11_MODULE(_afsmc, m) {
       },
       py::arg("file"), py::arg("runs"), py::arg("vary"), py::arg("sets"), py::arg("seed"),
       py::arg("threads"), py::arg("grid"), py::arg("realizations"));
+  // afsmc margins: the measured loops and their margins (docs/margins.md); the GIL released.
+  py::register_exception<afsmc::io::MarginsError>(m, "MarginsError", PyExc_ValueError);
+  m.def(
+      "margins",
+      [](const std::string& file, const std::vector<std::string>& sets, double record_s,
+         int frequencies, double amplitude) {
+        afsmc::io::MarginsOptions o;
+        o.scenario_file = file;
+        o.sets = sets;
+        o.record_s = record_s;
+        o.frequencies = frequencies;
+        o.amplitude = amplitude;
+        afsmc::io::MarginsResult r;
+        {
+          py::gil_scoped_release release;
+          r = afsmc::io::measure_margins(o);
+        }
+        py::dict channels;
+        for (const afsmc::io::ChannelLoop& c : r.channels) {
+          const afsmc::sim::StabilityMargins& g = c.margins;
+          py::dict d;
+          d["omega_rad_s"] =
+              py::array_t<double>(static_cast<py::ssize_t>(c.omega.size()), c.omega.data());
+          d["loop"] = py::array_t<std::complex<double>>(static_cast<py::ssize_t>(c.loop.size()),
+                                                        c.loop.data());
+          d["injection_rms"] = c.rms;
+          d["injection_unit"] = c.actuator_unit;
+          d["distortion"] = c.distortion;
+          d["linear"] = c.linear();
+          d["gain_margin_db"] = g.gain_margin_db;
+          d["gain_margin_rad_s"] = g.gain_margin_at;
+          d["gain_reduction_margin_db"] = g.gain_reduction_db;
+          d["gain_reduction_margin_rad_s"] = g.gain_reduction_at;
+          d["phase_margin_deg"] = g.phase_margin_deg;
+          d["crossover_rad_s"] = g.crossover;
+          d["delay_margin_s"] = g.delay_margin_s;
+          d["peak_sensitivity"] = g.peak_sensitivity;
+          d["peak_sensitivity_rad_s"] = g.peak_sensitivity_at;
+          channels[py::str(c.channel)] = d;
+        }
+        py::dict out;
+        out["scenario"] = r.scenario;
+        out["control_period_s"] = r.Ts;
+        out["injection_start_s"] = r.start_s;
+        out["record_s"] = r.record_s;
+        out["channels"] = channels;
+        return out;
+      },
+      py::arg("file"), py::arg("sets"), py::arg("record_s"), py::arg("frequencies"),
+      py::arg("amplitude"));
   m.attr("__version__") = AFSMC_VERSION;
 }

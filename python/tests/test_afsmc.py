@@ -394,3 +394,21 @@ def test_the_core_s_ocean_current():
     assert 0.0 <= min(speeds[0]) and max(speeds[0]) <= 0.5
     with pytest.raises(afsmc.ParameterError):
         afsmc.core.OceanCurrent.constant(-1.0)
+
+
+def test_margins_are_the_cli_s(tmp_path):
+    scenario = SOURCE / "scenarios" / "cart-pole-flight-ready.toml"
+    m = afsmc.margins(scenario, record_s=20, amplitude=0.002)
+    done = subprocess.run([CLI, "margins", str(scenario), "--record-s", "20", "--amplitude",
+                           "0.002", "--no-figures", "--out", str(tmp_path / "cli")],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    expected = json.loads((tmp_path / "cli" / "margins.json").read_text())
+    cart = m["channels"]["cart"]
+    assert cart["linear"] and cart["loop"].dtype == np.complex128
+    assert len(cart["omega_rad_s"]) == len(cart["loop"]) == expected["channels"]["cart"]["frequencies"]
+    for key in ("phase_margin_deg", "delay_margin_s", "gain_margin_db", "peak_sensitivity"):
+        assert cart[key] == expected["channels"]["cart"][key], key  # bit for bit
+    assert 0.01 < cart["delay_margin_s"] < 0.08
+    with pytest.raises(afsmc.MarginsError, match="--amplitude 0.9"):
+        afsmc.margins(scenario, amplitude=0.9)
