@@ -818,12 +818,7 @@ PYBIND11_MODULE(_afsmc, m) {
       "margins",
       [](const std::string& file, const std::vector<std::string>& sets, double record_s,
          int frequencies, double amplitude) {
-        afsmc::io::MarginsOptions o;
-        o.scenario_file = file;
-        o.sets = sets;
-        o.record_s = record_s;
-        o.frequencies = frequencies;
-        o.amplitude = amplitude;
+        const afsmc::io::MarginsOptions o{file, sets, record_s, frequencies, amplitude};
         afsmc::io::MarginsResult r;
         {
           py::gil_scoped_release release;
