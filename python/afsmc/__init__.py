@@ -451,7 +451,7 @@ def margins(scenario: Union[Scenario, str, PathLike], overrides: Overrides = Non
     ``scenario``, ``control_period_s``, ``injection_start_s``, ``record_s`` and ``channels``, per
     channel ``omega_rad_s`` and ``loop`` (numpy arrays: ω and the complex L(jω)), ``distortion``,
     ``linear`` and the margins of margins.json (``phase_margin_deg``, ``delay_margin_s``, …;
-    ``inf`` where no crossover defines one). Bad options raise :class:`MarginsError`, a bad
+    None where no crossover defines one). Bad options raise :class:`MarginsError`, a bad
     scenario :class:`ScenarioError`.
     """
     if not isinstance(scenario, Scenario):
@@ -460,12 +460,17 @@ def margins(scenario: Union[Scenario, str, PathLike], overrides: Overrides = Non
         scenario = scenario.with_overrides(overrides)
     args = (scenario.overrides, float(record_s), operator.index(frequencies), float(amplitude))
     if os.path.isfile(scenario.source):
-        return _afsmc.margins(scenario.source, *args)
-    with tempfile.TemporaryDirectory() as d:  # a scenario from a text: a file of its own
-        path = os.path.join(d, (scenario.name or "scenario") + ".toml")
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(scenario._text)
-        return _afsmc.margins(path, *args)
+        text, response = _afsmc.margins(scenario.source, *args)
+    else:
+        with tempfile.TemporaryDirectory() as d:  # a scenario from a text: a file of its own
+            path = os.path.join(d, (scenario.name or "scenario") + ".toml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(scenario._text)
+            text, response = _afsmc.margins(path, *args)
+    result = json.loads(text)
+    for channel, (omega, loop) in response.items():
+        result["channels"][channel].update(omega_rad_s=omega, loop=loop)
+    return result
 
 
 class Comparison:

@@ -824,36 +824,14 @@ PYBIND11_MODULE(_afsmc, m) {
           py::gil_scoped_release release;
           r = afsmc::io::measure_margins(o);
         }
-        py::dict channels;
-        for (const afsmc::io::ChannelLoop& c : r.channels) {
-          const afsmc::sim::StabilityMargins& g = c.margins;
-          py::dict d;
-          d["omega_rad_s"] =
-              py::array_t<double>(static_cast<py::ssize_t>(c.omega.size()), c.omega.data());
-          d["loop"] = py::array_t<std::complex<double>>(static_cast<py::ssize_t>(c.loop.size()),
-                                                        c.loop.data());
-          d["injection_rms"] = c.rms;
-          d["injection_unit"] = c.actuator_unit;
-          d["distortion"] = c.distortion;
-          d["linear"] = c.linear();
-          d["gain_margin_db"] = g.gain_margin_db;
-          d["gain_margin_rad_s"] = g.gain_margin_at;
-          d["gain_reduction_margin_db"] = g.gain_reduction_db;
-          d["gain_reduction_margin_rad_s"] = g.gain_reduction_at;
-          d["phase_margin_deg"] = g.phase_margin_deg;
-          d["crossover_rad_s"] = g.crossover;
-          d["delay_margin_s"] = g.delay_margin_s;
-          d["peak_sensitivity"] = g.peak_sensitivity;
-          d["peak_sensitivity_rad_s"] = g.peak_sensitivity_at;
-          channels[py::str(c.channel)] = d;
-        }
-        py::dict out;
-        out["scenario"] = r.scenario;
-        out["control_period_s"] = r.Ts;
-        out["injection_start_s"] = r.start_s;
-        out["record_s"] = r.record_s;
-        out["channels"] = channels;
-        return out;
+        // The numbers as margins.json has them (one writer), the response as arrays.
+        py::dict response;
+        for (const afsmc::io::ChannelLoop& c : r.channels)
+          response[py::str(c.channel)] = py::make_tuple(
+              py::array_t<double>(static_cast<py::ssize_t>(c.omega.size()), c.omega.data()),
+              py::array_t<std::complex<double>>(static_cast<py::ssize_t>(c.loop.size()),
+                                                c.loop.data()));
+        return py::make_tuple(afsmc::io::margins_json(r), response);
       },
       py::arg("file"), py::arg("sets"), py::arg("record_s"), py::arg("frequencies"),
       py::arg("amplitude"));
