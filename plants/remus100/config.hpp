@@ -399,9 +399,9 @@ inline void describe(schema::Visitor& v, RemusConfig& c) {
   v.table(kChannelNames[kHeadingChannel], "the heading channel: reference, surface Eq. (86), law",
           [&](schema::Visitor& t) { describe(t, c.heading); });
   // Across tables: a fixed command within the fins' limit (checked whether it flies or not).
-  for (const auto& [key, laws] : {std::pair{"depth.fixed.deflection_deg", &c.depth.laws},
-                                  std::pair{"heading.fixed.deflection_deg", &c.heading.laws}})
-    v.check(std::abs(laws->get<FixedLaw>().deflection_deg) <= c.vehicle.fin_limit_deg, key,
+  for (const auto& [key, laws] : {std::pair{"depth.fixed.command", &c.depth.laws},
+                                  std::pair{"heading.fixed.command", &c.heading.laws}})
+    v.check(std::abs(laws->get<FixedLaw>().command) <= c.vehicle.fin_limit_deg, key,
             "exceeds the fin limit vehicle.fin_limit_deg = " +
                 schema::shortest(c.vehicle.fin_limit_deg));
   v.table("acceptance", "what a run must do to pass",

@@ -43,7 +43,7 @@ class DepthChannel {
       : surface_(pitch_surface(c.k1, c.k2, c.surface_u0_mps)),
         model_(nominal, c.surface_u0_mps),
         direction_(model_.g52() < 0.0 ? 1.0 : -1.0),
-        law_(make_law(c.laws, {fin_limit, direction_}), "pitch"),
+        law_(make_law(c.laws, {fin_limit, direction_, true}), "pitch"),
         u0_(c.surface_u0_mps),
         fin_limit_(fin_limit),
         integral_gain_(c.integral_gain),

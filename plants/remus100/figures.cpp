@@ -379,7 +379,7 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
   figures.push_back(time_figure(
       plan, "attitude", "roll and pitch angles", heading_text(o, "roll and pitch"), "angle [°]",
       "set xzeroaxis lt -1 lw 0.5\n", {{"phi", kLine, "roll φ"}, {"theta", kLine, "pitch θ"}}));
-  figures.push_back(spectrum_figure(o, remus_fins()));
+  figures.push_back(spectrum_figure(o, remus_fins(), "fin_spectrum"));
   figures.push_back(summary_figure(plan, o));
   scripts.push_back({"common", common_script(plan, o, remus_fins(), fin_limit(o)), false});
   for (auto& f : figures)

@@ -28,7 +28,8 @@ class HeadingChannel {
       : surface_(yaw_surface(c.lambda)),
         nomoto_(fit_nomoto(ReducedYawModel(nominal, u0))),
         law_(make_law(c.laws,
-                      {fin_limit, ReducedYawModel(nominal, u0).input_gain()[1] < 0.0 ? 1.0 : -1.0}),
+                      {fin_limit, ReducedYawModel(nominal, u0).input_gain()[1] < 0.0 ? 1.0 : -1.0,
+                       true}),
              "yaw") {}
 
   //! The command for [t_k, t_k + Ts) from the measurement and the heading reference at t_k.

@@ -236,7 +236,7 @@ def test_a_python_law_flies_as_the_built_in_law_it_reproduces():
     scenario = SOURCE / "scenarios" / "paper-nominal.toml"
     sets = {"simulation.duration_s": 20.0}
     fixed = afsmc.run(scenario, overrides={**sets, "depth.controller": "fixed",
-                                           "depth.fixed.deflection_deg": 3.0})
+                                           "depth.fixed.command": 3.0})
     calls = []
     u = float(fixed.trajectory["delta_s_cmd"][1])  # 3° in rad, as the fixed law converts it
 

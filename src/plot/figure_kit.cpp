@@ -204,14 +204,23 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
 
 //! The power spectral density of every channel's actual actuator, log–log, from ../spectrum.csv,
 //! with the band edges of metrics.json's spectrum tables.
-std::optional<FigureScript> spectrum_figure(const FigureOptions& o, const std::vector<Fin>& fins) {
+std::optional<FigureScript> spectrum_figure(const FigureOptions& o, const std::vector<Fin>& fins,
+                                            const std::string& name) {
   if (o.spectrum.empty()) return std::nullopt;
-  std::string s = figure_header("fin_spectrum", "power spectral density of the actual actuators");
+  // One unit on the axis when the curves share it; else each curve's in its title.
+  const bool one_unit = std::all_of(o.spectrum.begin(), o.spectrum.end(), [&](const auto& c) {
+    return c.unit == o.spectrum.front().unit;
+  });
+  std::string s = figure_header(name, "power spectral density of the actual actuators");
   s += "set datafile separator ','\nset datafile columnheaders\n"
        "set logscale xy\nset format y '10^{%T}'\nset format x '%g'\nset autoscale xfix\n"
        "set grid xtics ytics mxtics lc rgb '#dddddd'\n"
        "set xlabel 'frequency f [Hz]'\n"
-       "set ylabel 'power spectral density [°²/Hz] (log scale)'\n";
+       "set ylabel " +
+       gp::quote(one_unit ? fmt::format("power spectral density [{}] (log scale)",
+                                        o.spectrum.front().unit)
+                          : std::string("power spectral density (log scale)")) +
+       "\n";
   for (double edge : kSpectrumBandEdgesHz)
     s += fmt::format(
         "set arrow from {0}, graph 0 to {0}, graph 1 nohead lc rgb '#555555' dt (6, 4) lw 1.5 "
@@ -224,14 +233,15 @@ std::optional<FigureScript> spectrum_figure(const FigureOptions& o, const std::v
     std::string title = o.spectrum[i].title;
     for (const Fin& f : fins)
       if (f.actual == o.spectrum[i].actuator) title = fmt::format("{} {}", f.name, f.symbol);
+    if (!one_unit) title += " [" + o.spectrum[i].unit + "]";
     elements.push_back(element(
         fmt::format(R"('../spectrum.csv' using 1:(column("{0}") > 0 ? column("{0}") : NaN))",
                     o.spectrum[i].column),
         fmt::format("with lines lt {} lw 1.5", i == 0 ? 1 : 4), title));
   }
   elements.push_back(element("NaN", "with lines lc rgb '#555555' dt (6, 4) lw 1.5", "band edges"));
-  s += gp::single_output("fin_spectrum", plot_command(elements));
-  return FigureScript{"fin_spectrum", std::move(s)};
+  s += gp::single_output(name, plot_command(elements));
+  return FigureScript{name, std::move(s)};
 }
 
 std::string common_script(const SeriesPlan& plan, const FigureOptions& options,

@@ -121,9 +121,11 @@ struct TimeCurve {
                                                      const FigureOptions& o);
 //! The power spectral density of every channel's actual actuator, log–log, from ../spectrum.csv,
 //! with the band edges of metrics.json's spectrum tables; a curve whose actuator is one of
-//! `fins` is titled by its name and symbol.
+//! `fins` is titled by its name and symbol. Its file stem is `name` (a plant's own figures may
+//! name theirs; the generic figures: "actuator_spectrum").
 [[nodiscard]] std::optional<FigureScript> spectrum_figure(const FigureOptions& o,
-                                                          const std::vector<Fin>& fins);
+                                                          const std::vector<Fin>& fins,
+                                                          const std::string& name);
 //! common.gp of a run's figure folder: the look, `limits` (the gnuplot variables of the
 //! actuators' limits), the series read once per session, the zoomed window of each of `fins`.
 [[nodiscard]] std::string common_script(const SeriesPlan& plan, const FigureOptions& options,

@@ -31,6 +31,17 @@
 namespace afsmc::io {
 namespace {
 
+// The unit of an actuator's power spectral density as drawn: °²/Hz for an angle, N²/Hz for a
+// force, 1/Hz for a dimensionless one (unit "nd").
+std::string density_unit(const sim::ChannelSpec& ch) {
+  std::string u = actuator_unit(ch);
+  if (u.empty() || u == "nd") return "1/Hz";
+  u = squared_unit(u);
+  for (std::size_t at = u.find("deg"); at != std::string::npos; at = u.find("deg"))
+    u.replace(at, 3, "°");
+  return u + "/Hz";
+}
+
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -171,7 +182,7 @@ std::vector<std::optional<FigureScript>> channel_figures(const SeriesPlan& plan,
                                   fmt::format("singletons b̂_k [{}]", u_unit),
                                   "set xzeroaxis lt -1 lw 0.5\n", curves));
   }
-  figures.push_back(spectrum_figure(o, fins));
+  figures.push_back(spectrum_figure(o, fins, "actuator_spectrum"));
   return figures;
 }
 
@@ -254,8 +265,8 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
                   static_cast<double>(first.segment) * first.sample_period, first.resolution());
   for (std::size_t c = 0; c < run.channel_count(); ++c) {
     const sim::ChannelSpec& ch = run.channel(c);
-    o.spectrum.push_back(
-        {spectrum_column(ch), ch.actuator, fmt::format("{} ({})", ch.actuator, ch.name)});
+    o.spectrum.push_back({spectrum_column(ch), ch.actuator,
+                          fmt::format("{} ({})", ch.actuator, ch.name), density_unit(ch)});
   }
   return o;
 }

@@ -505,7 +505,7 @@ class TomlReader final : public schema::Visitor {
     inactive_ = false;
   }
 
-  //! `key` may be a path below this table ("depth.fixed.deflection_deg"): the error stands where
+  //! `key` may be a path below this table ("depth.fixed.command"): the error stands where
   //! that key was given, else at this table.
   void check(bool ok, std::string_view key, std::string_view message) override {
     if (ok || inactive_) return;

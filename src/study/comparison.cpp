@@ -78,10 +78,15 @@ std::string comparison_json(const std::string& scenario,
 
 std::string comparison_markdown(const std::string& scenario,
                                 const std::vector<ComparisonEntry>& entries) {
+  // Angles (an output or an actuator in radians) are reported in degrees.
+  const bool angles =
+      !entries.empty() &&
+      std::any_of(entries.front().channels.begin(), entries.front().channels.end(),
+                  [](const sim::ChannelSpec& c) { return c.angle || c.actuator_unit == "rad"; });
   std::string md = fmt::format(
-      "# Comparison on `{}`\n\nSame plant, same current realization "
-      "(same seed), same references for every controller. Angles in degrees.\n",
-      md_cell(scenario));
+      "# Comparison on `{}`\n\nSame plant, same disturbance realization (same seed; the "
+      "plant's disturbance columns checked equal), same references for every controller.{}\n",
+      md_cell(scenario), angles ? " Angles in degrees." : "");
   for (std::size_t c = 0; !entries.empty() && c < entries.front().channels.size(); ++c) {
     md += fmt::format("\n## {}\n\n| controller | status | passed |",
                       entries.front().channels.at(c).name);

@@ -27,7 +27,7 @@ add_test(NAME cli.check_prints_resolved
 add_test(NAME cli.diverged_exit_3
          COMMAND ${expect} 3 "diverged" $<TARGET_FILE:afsmc> run ${PROJECT_SOURCE_DIR}/scenarios/paper-nominal.toml
                  --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/diverged --set depth.controller=fixed
-                 --set depth.fixed.deflection_deg=13 --set vehicle.coefficients.Mqq=0 --set vehicle.coefficients.Muq=20)
+                 --set depth.fixed.command=13 --set vehicle.coefficients.Mqq=0 --set vehicle.coefficients.Muq=20)
 # A run that finishes and fails its acceptance exits 4 with its outputs published: servo-lag's
 # heading limit-cycles by about ±4° to the end of the run (inside ±1° at some last samples, which
 # the old "at the end" rule passed); the final 50 s window catches it for both laws.

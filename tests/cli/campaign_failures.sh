@@ -5,7 +5,7 @@ set -euo pipefail
 afsmc="$1"; scenario="$2"; work="$3"
 rm -rf "$work"
 "$afsmc" campaign "$scenario" --runs 16 --no-figures --out "$work" --threads 2 \
-  --set simulation.duration_s=20 --set depth.controller=fixed --set depth.fixed.deflection_deg=13 \
+  --set simulation.duration_s=20 --set depth.controller=fixed --set depth.fixed.command=13 \
   --set vehicle.coefficients.Mqq=0 --vary 'vehicle.coefficients.Muq=uniform(-2,40)' \
   --vary 'heading.lambda=uniform(-0.5,2)' > "$work.stdout"
 csv="$work/runs.csv"

@@ -63,7 +63,7 @@ delta = 0.3
 [heading]
 controller = "fixed"
 [heading.fixed]
-deflection_deg = -2.5
+command = -2.5
 )",
                                     "full.toml");
   EXPECT_EQ(s.name, "test");
@@ -78,7 +78,7 @@ deflection_deg = -2.5
   EXPECT_EQ(r.current.direction_process.initial, 45.0);  // starts at direction_deg
   EXPECT_EQ(r.current.direction_process.mean, 45.0);
   EXPECT_EQ(r.depth.laws.get<afsmc::SmcLaw>().delta, 0.3);
-  EXPECT_EQ(r.heading.laws.get<afsmc::FixedLaw>().deflection_deg, -2.5);
+  EXPECT_EQ(r.heading.laws.get<afsmc::FixedLaw>().command, -2.5);
 }
 
 TEST(ScenarioFile, ResolvedTomlRoundTripsExactly) {
@@ -257,6 +257,26 @@ TEST(ScenarioFile, MalformedFilesAreRejectedAtTheirLineAndKey) {
     ++files;
   }
   EXPECT_GE(files, 20);
+}
+
+// The fixed law's command is in the actuator's scenario unit: degrees for a fin, newtons for the
+// cart's force (not a force taken for degrees).
+TEST(ScenarioFile, AFixedCommandIsInTheActuatorsUnit) {
+  const auto flown = [](const char* file, std::vector<std::string> sets, const char* column) {
+    sets.emplace_back("simulation.duration_s=1");
+    const auto run = afsmc::io::prepare_run(fs::path(AFSMC_SOURCE_DIR) / "scenarios" / file, sets);
+    (void)run->record();
+    run->run();
+    return run->trajectory().column(column).back();
+  };
+  EXPECT_DOUBLE_EQ(
+      flown("cart-pole.toml", {"cart.controller=fixed", "cart.fixed.command=2"}, "force"), 2.0);
+  EXPECT_NEAR(
+      flown("paper-nominal.toml", {"depth.controller=fixed", "depth.fixed.command=3"}, "delta_s"),
+      3.0 * M_PI / 180.0, 1e-12);
+  EXPECT_THROW(
+      (void)flown("cart-pole.toml", {"cart.controller=fixed", "cart.fixed.command=1e4"}, "force"),
+      afsmc::io::ScenarioError);
 }
 
 }  // namespace

@@ -133,8 +133,8 @@ TEST(Schema, WhatOnlyTheCoreRejectsIsNamedAtItsSourceToo) {
   // The fin limit is the actuator limit of every law: a fixed command beyond it.
   const ScenarioError f = rejection(
       "[vehicle]\nfin_limit_deg = 10\n[heading]\ncontroller = \"fixed\"\n"
-      "[heading.fixed]\ndeflection_deg = 12\n");
-  EXPECT_EQ(f.key(), "heading.fixed.deflection_deg");
+      "[heading.fixed]\ncommand = 12\n");
+  EXPECT_EQ(f.key(), "heading.fixed.command");
   EXPECT_EQ(f.line(), 6);
 }
 

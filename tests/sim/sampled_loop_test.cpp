@@ -291,9 +291,8 @@ TEST(RemusLoop, CommandIsHeldOverTheControlPeriod) {
   s.simulation.control_period_s = 0.05;
   s.simulation.log_period_s = 0.05;
   s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "fixed";
-  s.config_of<afsmc::plants::remus100::Remus100Plant>()
-      .depth.laws.get<afsmc::FixedLaw>()
-      .deflection_deg = 3.0;
+  s.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().command =
+      3.0;
   auto sim = afsmc::make_run(s);
   (void)sim->record();
   sim->run();
@@ -315,7 +314,7 @@ TEST(RemusLoop, SubstepsConvergeToTheSameTrajectory) {
   coarse.config_of<afsmc::plants::remus100::Remus100Plant>().heading.laws.controller = "fixed";
   coarse.config_of<afsmc::plants::remus100::Remus100Plant>()
       .depth.laws.get<afsmc::FixedLaw>()
-      .deflection_deg = 2.0;
+      .command = 2.0;
   Scenario fine = coarse;
   fine.simulation.step_s = 0.0025;
   auto a = afsmc::plants::remus100::make_loop(
@@ -336,7 +335,7 @@ TEST(RemusLoop, DivergenceStopsTheRunAndKeepsTheLog) {
   auto& r = s.config_of<afsmc::plants::remus100::Remus100Plant>();
   r.depth.laws.controller = "fixed";
   r.heading.laws.controller = "fixed";
-  r.depth.laws.get<afsmc::FixedLaw>().deflection_deg = 13.0;
+  r.depth.laws.get<afsmc::FixedLaw>().command = 13.0;
   r.vehicle.coefficients = {{"Mqq", 0.0}, {"Muq", 20.0}};  // pitch damping made an amplifier
   auto sim = afsmc::make_run(s);
   (void)sim->record();
@@ -377,11 +376,10 @@ TEST(RemusLoop, RejectsWhatTheCoreRejectsNamingTheScenarioKey) {
   w.config_of<afsmc::plants::remus100::Remus100Plant>().vehicle.fin_rate_limit_deg_s = -1.0;
   EXPECT_EQ(rejected_key(w), "vehicle.fin_rate_limit_deg_s");
   Scenario x;
-  x.config_of<afsmc::plants::remus100::Remus100Plant>()
-      .depth.laws.get<afsmc::FixedLaw>()
-      .deflection_deg = 20.0;
+  x.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.get<afsmc::FixedLaw>().command =
+      20.0;
   x.config_of<afsmc::plants::remus100::Remus100Plant>().depth.laws.controller = "fixed";
-  EXPECT_EQ(rejected_key(x), "depth.fixed.deflection_deg");
+  EXPECT_EQ(rejected_key(x), "depth.fixed.command");
   Scenario y;
   y.simulation.log_period_s = 0.015;
   EXPECT_EQ(rejected_key(y), "simulation.log_period_s");

@@ -178,7 +178,7 @@ TEST(Campaign, AnOutOfRangeDrawIsARecordedBadInputAndTheOthersFly) {
 
 TEST(Campaign, DivergingRunsAreRecordedWithTheirTimeAndTheCampaignGoesOn) {
   CampaignOptions o = short_campaign(8, {"vehicle.coefficients.Muq=uniform(-2,40)"});
-  o.sets = {"simulation.duration_s=20", "depth.controller=fixed", "depth.fixed.deflection_deg=13",
+  o.sets = {"simulation.duration_s=20", "depth.controller=fixed", "depth.fixed.command=13",
             "vehicle.coefficients.Mqq=0"};
   const Campaign c(o);
   const auto results = afsmc::io::run_campaign(c, {0, 8}, {2});

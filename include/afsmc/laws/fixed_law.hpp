@@ -9,16 +9,19 @@
 
 namespace afsmc {
 
-//! [CHANNEL.fixed]: a constant actuator deflection (open-loop runs).
+//! [CHANNEL.fixed]: a constant actuator command (open-loop runs), in the actuator's scenario
+//! unit: degrees for an angle (a fin), its SI unit otherwise (N, N·m).
 struct FixedConfig {
-  double deflection_deg = 0.0;
+  double command = 0.0;
 
   bool operator==(const FixedConfig&) const = default;
 };
 
 inline void describe(schema::Visitor& v, FixedConfig& c) {
-  v.number("deflection_deg", c.deflection_deg,
-           {"deg", schema::kAnyFinite, "the constant command (within the actuator limit)"});
+  v.number("command", c.command,
+           {"deg or the actuator's unit", schema::kAnyFinite,
+            "the constant command: degrees for a fin, N or N·m for a force or torque (within the "
+            "actuator limit)"});
 }
 
 //! A constant command, open loop.
@@ -27,19 +30,21 @@ class FixedLaw : public NoLogColumns {
   using Config = FixedConfig;
   static constexpr LawInfo info{"fixed", LawKind::sliding, "a constant command (open loop)"};
 
-  FixedLaw(const Config& c, const LawContext& context) : deflection_(deg2rad(c.deflection_deg)) {
-    require(std::abs(deflection_) <= context.u_max, "deflection_deg",
-            "exceeds the actuator limit of " + std::to_string(rad2deg(context.u_max)) + " deg");
+  FixedLaw(const Config& c, const LawContext& context)
+      : command_(context.angle ? deg2rad(c.command) : c.command) {
+    require(std::abs(command_) <= context.u_max, "command",
+            "exceeds the actuator limit of " +
+                std::to_string(context.angle ? rad2deg(context.u_max) : context.u_max) +
+                (context.angle ? " deg" : " (the actuator's unit)"));
   }
 
-  LawOutput step(const LawInput& /*in*/, double /*Ts*/) noexcept {
-    return {deflection_, deflection_};
-  }
+  LawOutput step(const LawInput& /*in*/, double /*Ts*/) noexcept { return {command_, command_}; }
 
-  void report(ReportSink& r) const { r.number("deflection_rad", deflection_); }
+  //! The command in the actuator's SI unit (rad for a fin).
+  void report(ReportSink& r) const { r.number("command_si", command_); }
 
  private:
-  double deflection_;
+  double command_;
 };
 
 }  // namespace afsmc

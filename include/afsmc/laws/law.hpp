@@ -81,6 +81,8 @@ struct LawContext {
   double u_max = std::numeric_limits<double>::infinity();  //!< actuator amplitude limit > 0
   //! d = sgn(∂ẍ/∂u) of the channel's nominal model (for laws that take it from the model).
   double direction = 1.0;
+  //! The actuator is an angle in rad (a fin): its scenario values are in degrees.
+  bool angle = false;
 };
 
 //! The columns of a law that logs nothing of its own (a base of such laws).

@@ -45,6 +45,7 @@ struct FigureOptions {
     std::string column;    //!< e.g. "psd_delta_s_deg2_per_hz"
     std::string actuator;  //!< e.g. "delta_s"
     std::string title;     //!< e.g. "delta_s (depth)", unless the plant's figures name it
+    std::string unit;      //!< of the density, as drawn: "°²/Hz", "N²/Hz", "1/Hz"
   };
   std::vector<SpectrumCurve> spectrum;
   std::string spectrum_note;  //!< e.g. "Welch, 18 Hann segments of 20.48 s, Δf = 0.049 Hz"
