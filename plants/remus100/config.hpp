@@ -72,7 +72,8 @@ inline void describe(schema::Visitor& v, VehicleConfig& c) {
   v.number("fin_limit_deg", c.fin_limit_deg,
            {"deg",
             {0.0, 90.0, true, false, false},
-            "amplitude limit of every fin, commands and servos (Prestero: 13.6)"});
+            "amplitude limit of every fin, commands and servos, in degrees (Prestero: 13.6°, "
+            "0.237 rad); below 1° it is taken for radians and refused"});
   v.number("fin_rate_limit_deg_s", c.fin_rate_limit_deg_s,
            {"deg/s", schema::kNonNegative, "fin servo rate limit; 0 = none"});
   v.number("fin_time_constant_s", c.fin_time_constant_s,
@@ -82,6 +83,8 @@ inline void describe(schema::Visitor& v, VehicleConfig& c) {
             "fin servo deadband: a position error within it is not corrected; 0 = none"});
   v.number("fin_quantization_deg", c.fin_quantization_deg,
            {"deg", schema::kNonNegative, "fin encoder step: commands rounded to it; 0 = none"});
+  v.check(!(c.fin_limit_deg > 0.0 && c.fin_limit_deg < 1.0), "fin_limit_deg",
+          "is below 1°: a limit given in radians? Give it in degrees (13.6° is 0.237 rad)");
   v.check(c.fin_deadband_deg < c.fin_limit_deg, "fin_deadband_deg",
           "must be below fin_limit_deg = " + schema::shortest(c.fin_limit_deg));
   v.check(c.fin_quantization_deg < c.fin_limit_deg, "fin_quantization_deg",

@@ -204,6 +204,9 @@ add_test(NAME cli.schema_prefix
 add_test(NAME cli.schema_prefix_unknown
          COMMAND ${expect} 2 "no key starts with 'dpth.afsmc'; did you mean 'depth.afsmc'\\?"
                  $<TARGET_FILE:afsmc> schema dpth.afsmc)
+add_test(NAME cli.a_fin_limit_in_radians_is_refused
+         COMMAND ${expect} 2 "vehicle.fin_limit_deg: is below 1°: a limit given in radians\\? Give it in degrees"
+                 $<TARGET_FILE:afsmc> check paper-nominal --set vehicle.fin_limit_deg=0.237)
 add_test(NAME cli.paper_takes_no_set
          COMMAND ${expect} 2 "the paper's cases fly as written and take no --set; run or compare a case with it instead"
                  $<TARGET_FILE:afsmc> paper --set depth.k1=1)
