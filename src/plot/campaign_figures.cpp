@@ -14,6 +14,7 @@
 #include "afsmc/reference/reference_signal.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/metric_fields.hpp"
+#include "figure_kit.hpp"
 #include "gnuplot_script.hpp"
 
 namespace afsmc::io {
@@ -27,20 +28,6 @@ struct Shown {
   std::string unit;   // "°·s"
   double scale = 1.0;
 };
-
-//! A unit as a figure prints it: "deg" as "°".
-std::string printed_unit(std::string_view unit) {
-  std::string out;
-  for (std::size_t i = 0; i < unit.size();) {
-    if (unit.substr(i, 3) == "deg") {
-      out += "°";
-      i += 3;
-    } else {
-      out += unit[i++];
-    }
-  }
-  return out;
-}
 
 //! The words of a plant column (sim::ColumnInfo), or null when the plant names none.
 const sim::ColumnInfo* column_of(const Campaign& campaign, std::string_view name) {

@@ -31,6 +31,19 @@ std::string SeriesPlan::block_of(const std::string& key) const {
   return fmt::format("$series{}", at(key).block);
 }
 
+std::string printed_unit(std::string_view unit) {
+  std::string out;
+  for (std::size_t i = 0; i < unit.size();) {
+    if (unit.substr(i, 3) == "deg") {
+      out += "°";
+      i += 3;
+    } else {
+      out += unit[i++];
+    }
+  }
+  return out;
+}
+
 sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column) {
   for (const sim::ColumnInfo& i : o.columns)
     if (i.name == column) return i;

@@ -57,6 +57,8 @@ class SeriesPlan {
 
 //! The words of a column (options.columns), or its bare name.
 [[nodiscard]] sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column);
+//! A unit as a figure prints it: "deg" as "°" ("deg·s" as "°·s").
+[[nodiscard]] std::string printed_unit(std::string_view unit);
 
 //! column("NAME"), and the same in degrees: (deg(column("NAME"))).
 [[nodiscard]] std::string col(std::string_view name);

@@ -34,12 +34,9 @@ namespace {
 // The unit of an actuator's power spectral density as drawn: °²/Hz for an angle, N²/Hz for a
 // force, 1/Hz for a dimensionless one (unit "nd").
 std::string density_unit(const sim::ChannelSpec& ch) {
-  std::string u = actuator_unit(ch);
+  const std::string u = actuator_unit(ch);
   if (u.empty() || u == "nd") return "1/Hz";
-  u = squared_unit(u);
-  for (std::size_t at = u.find("deg"); at != std::string::npos; at = u.find("deg"))
-    u.replace(at, 3, "°");
-  return u + "/Hz";
+  return printed_unit(squared_unit(u)) + "/Hz";
 }
 
 namespace fs = std::filesystem;

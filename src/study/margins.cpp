@@ -19,15 +19,13 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// The recorded command (computed or applied) over the record [K − N, K).
-std::vector<double> recorded(const std::vector<double>& u, std::int64_t first, std::int64_t N) {
-  return {u.begin() + first, u.begin() + first + N};
-}
-
-std::vector<double> difference(std::vector<double> a, const std::vector<double>& b) {
-  for (std::size_t i = 0; i < a.size(); ++i)
-    a[i] -= b[i];
-  return a;
+// a − b over the N samples from `first` (the record) of two recorded commands.
+std::vector<double> difference(const std::vector<double>& a, const std::vector<double>& b,
+                               std::int64_t first, std::int64_t N) {
+  std::vector<double> d(static_cast<std::size_t>(N));
+  for (std::size_t i = 0; i < d.size(); ++i)
+    d[i] = a[static_cast<std::size_t>(first) + i] - b[static_cast<std::size_t>(first) + i];
+  return d;
 }
 
 // A margin for the table: "none" where the grid has no crossover that defines it.
@@ -58,23 +56,23 @@ MarginsResult measure_margins(const MarginsOptions& o) {
   const std::int64_t K = K0 + 2 * N;  // the last applied sample is K − 1
   std::vector<std::string> sets = o.sets;
   sets.push_back(fmt::format("simulation.duration_s={}", static_cast<double>(K) * Ts));
+  const ReadScenario extended = read_scenario_file(o.scenario_file, sets);
 
   // Run 0 closed (a zero injection: its commands recorded the same way), run c + 1 broken at c.
-  std::unique_ptr<sim::Run> probe = assemble(read_scenario_file(o.scenario_file, sets));
-  const std::size_t C = probe->channel_count();
+  std::vector<std::unique_ptr<sim::Run>> runs;
+  runs.push_back(assemble(extended));
+  const std::size_t C = runs.front()->channel_count();
   const Multisine excitation = Multisine::log_spaced(N, o.frequencies, 1.0);
   std::vector<double> rms(C);
   for (std::size_t c = 0; c < C; ++c) {
-    const sim::ChannelSpec& spec = probe->channel(c);
+    const sim::ChannelSpec& spec = runs.front()->channel(c);
     if (!std::isfinite(spec.actuator_limit) || !(spec.actuator_limit > 0))
       throw MarginsError(fmt::format(
           "the {} channel's actuator has no limit: the injection is a fraction of it", spec.name));
     rms[c] = o.amplitude * spec.actuator_limit;
+    runs.push_back(assemble(extended));
   }
-  probe.reset();
-  std::vector<std::unique_ptr<sim::Run>> runs(C + 1);
   for (std::size_t r = 0; r <= C; ++r) {
-    runs[r] = assemble(read_scenario_file(o.scenario_file, sets));
     sim::LoopBreak b;
     b.channel = r == 0 ? 0 : r - 1;
     b.injected.assign(static_cast<std::size_t>(K + 1), 0.0);
@@ -107,10 +105,8 @@ MarginsResult measure_margins(const MarginsOptions& o) {
   const sim::LoopBreak& closed = *runs[0]->loop_break();
   for (std::size_t c = 0; c < C; ++c) {
     const sim::LoopBreak& broken = *runs[c + 1]->loop_break();
-    const std::vector<double> du_c =
-        difference(recorded(broken.computed, K - N, N), recorded(closed.computed, K - N, N));
-    const std::vector<double> du_p =
-        difference(recorded(broken.applied, K - N, N), recorded(closed.applied, K - N, N));
+    const std::vector<double> du_c = difference(broken.computed, closed.computed, K - N, N);
+    const std::vector<double> du_p = difference(broken.applied, closed.applied, K - N, N);
     const auto Uc = dft_at(du_c, excitation.bins), Up = dft_at(du_p, excitation.bins);
     ChannelLoop loop;
     loop.channel = runs[c + 1]->channel(c).name;
@@ -134,12 +130,7 @@ MarginsResult measure_margins(const MarginsOptions& o) {
 }
 
 std::vector<double> loop_phase_deg(const ChannelLoop& loop) {
-  std::vector<double> phase;
-  for (std::size_t i = 0; i < loop.loop.size(); ++i) {
-    double p = std::arg(loop.loop[i]) * kDeg;
-    if (i > 0) p -= 360.0 * std::round((p - phase.back()) / 360.0);
-    phase.push_back(p);
-  }
+  std::vector<double> phase = sim::unwrapped_phase_deg(loop.loop);
   if (phase.empty()) return phase;
   // The phase where it is read: at the gain crossover (interpolated in log ω), else the first.
   double at = phase.front();

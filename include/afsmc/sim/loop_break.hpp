@@ -11,7 +11,7 @@ namespace afsmc::sim {
 //! goes on to the delay and the actuator; the loop records both. Around an operating point the
 //! loop answers u_c = −L·u_p, L the transfer of everything else in the loop (delay, ZOH,
 //! actuator, plant, sensors, estimator, autopilot): L(jω) = −U_c(jω)/U_p(jω), and the
-//! sensitivity S = 1/(1 + L) = U_p/D (sim/frequency_response.hpp).
+//! sensitivity S = 1/(1 + L) = U_p/D (measured by `afsmc margins`: src/study/margins.cpp).
 struct LoopBreak {
   std::size_t channel = 0;       //!< the channel whose command is broken
   std::vector<double> injected;  //!< d_k for k = 0 … N (the run's N + 1 samples)

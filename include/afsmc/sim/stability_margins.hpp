@@ -39,6 +39,19 @@ struct StabilityMargins {
   double peak_sensitivity_at = nan;  //!< [rad/s]
 };
 
+//! ∠L [deg] along the grid, unwrapped: each value within 180° of the one before it.
+[[nodiscard]] inline std::vector<double> unwrapped_phase_deg(
+    std::span<const std::complex<double>> L) {
+  std::vector<double> phase;
+  phase.reserve(L.size());
+  for (const std::complex<double>& l : L) {
+    double p = std::arg(l) * 180.0 / std::numbers::pi;
+    if (!phase.empty()) p -= 360.0 * std::round((p - phase.back()) / 360.0);
+    phase.push_back(p);
+  }
+  return phase;
+}
+
 //! The margins of L sampled at `omega` (ascending, > 0). std::invalid_argument for fewer than
 //! two points, sizes that differ or a grid that is not ascending and positive.
 [[nodiscard]] inline StabilityMargins stability_margins(std::span<const double> omega,
@@ -52,12 +65,11 @@ struct StabilityMargins {
       throw std::invalid_argument(
           "stability_margins: the frequencies must ascend from > 0 and L be finite and non-zero");
   constexpr double deg = 180.0 / std::numbers::pi;
-  std::vector<double> w(n), g(n), phi(n);  // log ω, log|L|, unwrapped ∠L [deg]
+  const std::vector<double> phi = unwrapped_phase_deg(L);
+  std::vector<double> w(n), g(n);  // log ω, log|L|
   for (std::size_t i = 0; i < n; ++i) {
     w[i] = std::log(omega[i]);
     g[i] = std::log(std::abs(L[i]));
-    phi[i] = std::arg(L[i]) * deg;
-    if (i > 0) phi[i] -= 360.0 * std::round((phi[i] - phi[i - 1]) / 360.0);
   }
   const auto wrap180 = [](double a) { return a - 360.0 * std::ceil((a - 180.0) / 360.0); };
   StabilityMargins m;
