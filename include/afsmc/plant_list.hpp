@@ -57,7 +57,7 @@ struct PlantList {
   template <class Q>
   static constexpr std::size_t index_of = [] {
     std::size_t i = 0;
-    ((std::is_same_v<Q, P> ? false : (++i, true)) && ...);
+    (void)((std::is_same_v<Q, P> ? false : (++i, true)) && ...);
     return i;
   }();
   static constexpr std::array<schema::Choice, size> choices{{{P::name, P::doc}...}};

@@ -291,7 +291,8 @@ TEST(BadInput, ADuplicateKeyIsNamedByItsFullPathAtItsLine) {
       {"[heading]\nlambda = 1\nc = [\n  [0, 1]\n]\nlambda = 2\n", 6, "heading.lambda"},
   };
   for (const auto& [text, line, key] : cases) {
-    const ScenarioError e = error_of([&] { (void)afsmc::io::parse_scenario(text, "dup.toml"); });
+    const std::string& toml = text;  // a lambda captures a variable, not a structured binding
+    const ScenarioError e = error_of([&] { (void)afsmc::io::parse_scenario(toml, "dup.toml"); });
     EXPECT_EQ(e.file(), "dup.toml") << e.what();
     EXPECT_EQ(e.line(), line) << e.what();
     EXPECT_GT(e.column(), 0) << e.what();

@@ -270,9 +270,9 @@ TEST(Schema, EveryDeclaredBoundIsEnforcedAndAgreesWithTheCoreForEveryPlantAndLaw
       describe(collect, s);
       ASSERT_GT(collect.keys.size(), 10U);
       for (const auto& [path, bound] : collect.keys) {
-        const auto with = [&](double v) {
+        const auto with = [&, &key = path](double v) {
           std::vector<std::string> sets = base;
-          sets.push_back(path + "=" + afsmc::schema::shortest(v));
+          sets.push_back(key + "=" + afsmc::schema::shortest(v));
           return sets;
         };
         for (const double lo_or_hi : {bound.lo, bound.hi}) {
