@@ -1,6 +1,7 @@
 # The Python package `afsmc` (pybind11, Debian's pybind11-dev): the extension afsmc/_afsmc and the
 # package's Python files, both in build/python/afsmc/, so that PYTHONPATH=build/python (or the
-# afsmc.pth that scripts/setup.sh writes into the user's site-packages) makes `import afsmc` work.
+# project's virtual environment .venv/ that scripts/setup.sh makes) imports afsmc; pyproject.toml
+# and setup.py package the same as a wheel.
 # Built for /usr/bin/python3 unless -DPython_EXECUTABLE says otherwise (the machine's default
 # python3 may be another interpreter).
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -16,6 +17,9 @@ set_target_properties(afsmc_python PROPERTIES OUTPUT_NAME _afsmc LIBRARY_OUTPUT_
                                               CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(afsmc_python PRIVATE afsmc::io afsmc_build_flags)
 target_compile_definitions(afsmc_python PRIVATE AFSMC_VERSION="${PROJECT_VERSION}")
+
+# What the extension was built for, read by the package when the extension does not load.
+configure_file(afsmc/_build.py.in ${package_dir}/_build.py @ONLY)
 
 # The package's Python files, copied next to the extension at every build.
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/afsmc/*.py ${CMAKE_CURRENT_SOURCE_DIR}/afsmc/*.pyi
@@ -36,6 +40,8 @@ if(AFSMC_BUILD_TESTS)
   add_test(NAME python.pytest
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${env}")
+  add_test(NAME python.wheel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/wheel.sh ${PROJECT_SOURCE_DIR}
+                                     ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/wheel)
   file(GLOB python_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
   foreach(example ${python_examples})
     get_filename_component(name ${example} NAME_WE)

@@ -25,11 +25,20 @@ preset="${AFSMC_PRESET:-release}"
 cmake --preset "$preset"
 cmake --build --preset "$preset"
 
-# `import afsmc` for /usr/bin/python3: a .pth in the user's site-packages naming the built package
-# (build/python; the Release build only — the sanitizer build has no Python package).
+# `import afsmc`: the project's virtual environment .venv/ (Debian's /usr/bin/python3, its numpy
+# and matplotlib visible) names the built package, build/python, in its own site-packages — this
+# clone's build, for the interpreter it was built for, and nothing written outside the clone.
+# (The Release build only: the sanitizer build has no Python package.)
 if [ -d build/python/afsmc ] && [ "$preset" = release ]; then
-  site=$(/usr/bin/python3 -m site --user-site)
-  mkdir -p "$site"
-  echo "$PWD/build/python" > "$site/afsmc.pth"
-  echo "setup: /usr/bin/python3 imports afsmc from $PWD/build/python ($site/afsmc.pth)"
+  [ -x .venv/bin/python ] || /usr/bin/python3 -m venv --system-site-packages .venv
+  venv_site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))')
+  echo "$PWD/build/python" > "$venv_site/afsmc.pth"
+  echo "setup: .venv/bin/python imports afsmc from $PWD/build/python"
+  # Earlier versions wrote build/python of a clone into the user's site-packages, where the last
+  # clone set up won for every interpreter: that file (and only that one) goes.
+  user_pth="$(/usr/bin/python3 -m site --user-site)/afsmc.pth"
+  if [ -f "$user_pth" ] && grep -qx '/.*/build/python' "$user_pth" && [ "$(wc -l < "$user_pth")" -eq 1 ]; then
+    rm -f "$user_pth"
+    echo "setup: removed $user_pth (written by an earlier setup)"
+  fi
 fi

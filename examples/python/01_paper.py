@@ -1,8 +1,8 @@
 """Fly the paper's case (scenarios/paper-nominal.toml: the REMUS 100 to 10 m depth and 30°
 heading by the AFSMC) from Python and plot depth, heading and the fins with matplotlib.
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/python/01_paper.py --out out/python-01
-    (after scripts/setup.sh, plain /usr/bin/python3 finds afsmc without PYTHONPATH)
+    .venv/bin/python examples/python/01_paper.py --out out/python-01
+    (the project's environment, made by scripts/setup.sh; or PYTHONPATH=build/python /usr/bin/python3)
 
 Writes OUT/paper.png and prints the run's metrics. Headless with MPLBACKEND=Agg.
 """

@@ -2,7 +2,7 @@
 depth channel's sliding variable s (Eq. (80)), u = −k·sat(s/Φ), against the built-in robust
 AFSMC on the same scenario (scenarios/robust-nominal.toml), with the cost of the Python call.
 
-    /usr/bin/python3 examples/python/02_custom_controller.py --out out/python-02
+    .venv/bin/python examples/python/02_custom_controller.py --out out/python-02
 
 Writes OUT/custom_controller.png. Headless with MPLBACKEND=Agg.
 """

@@ -1,7 +1,7 @@
 """A campaign from Python: the robust AFSMC (scenarios/robust-disturbed.toml) with the fin
 effectiveness drawn between 0.3× and 2× per run, and the pass rate binned by the drawn factor.
 
-    /usr/bin/python3 examples/python/03_robustness.py --runs 400 --out out/python-03
+    .venv/bin/python examples/python/03_robustness.py --runs 400 --out out/python-03
 
 Writes OUT/robustness.png and prints the table. Headless with MPLBACKEND=Agg.
 """

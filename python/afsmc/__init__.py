@@ -29,8 +29,10 @@ from collections.abc import Iterator, Mapping
 from os import PathLike
 from typing import Any, Union
 
-from . import _afsmc
-from ._afsmc import CampaignError, MarginsError, ParameterError, ScenarioError, core
+from ._loading import load_extension
+
+_afsmc = load_extension()
+from ._afsmc import CampaignError, MarginsError, ParameterError, ScenarioError, core  # noqa: E402
 
 __version__: str = _afsmc.__version__
 

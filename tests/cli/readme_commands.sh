@@ -3,7 +3,8 @@
 # typed and exits 0, or with the status its comment states ("(exit 4)": a run shown failing its
 # acceptance). The ```sh blocks are read from README.md (continuation lines joined) and
 # each command is run by bash in WORKDIR, where build/ is the build tree, scenarios/ the shipped
-# scenarios, scripts/ and examples/ the project's, so that the README's relative paths hold.
+# scenarios, scripts/ and examples/ the project's and .venv/ its Python environment (made by
+# scripts/setup.sh), so that the README's relative paths hold.
 # `bash scripts/setup.sh` and `bash scripts/test.sh` are what CI itself runs (the test would run
 # itself): only checked to exist.
 set -uo pipefail
@@ -13,6 +14,7 @@ ln -s "$build" build
 ln -s "$src/scenarios" scenarios
 ln -s "$src/scripts" scripts
 ln -s "$src/examples" examples
+if [ -x "$src/.venv/bin/python" ]; then ln -s "$src/.venv" .venv; fi
 fail() { echo "FAIL: $*"; exit 1; }
 
 mapfile -t commands < <(awk '
