@@ -19,12 +19,15 @@ in docs/outputs.md.
 
 from __future__ import annotations
 
+import html
 import json
 import math
 import operator
 import os
+import pathlib
 import tempfile
 import tomllib
+import warnings
 from collections.abc import Iterator, Mapping
 from os import PathLike
 from typing import Any, Union
@@ -32,7 +35,8 @@ from typing import Any, Union
 from ._loading import load_extension
 
 _afsmc = load_extension()
-from ._afsmc import CampaignError, MarginsError, ParameterError, ScenarioError, core  # noqa: E402
+from ._afsmc import (  # noqa: E402
+    CampaignError, MarginsError, OutputFolderRefused, ParameterError, ScenarioError, core)
 
 __version__: str = _afsmc.__version__
 
@@ -40,6 +44,7 @@ __all__ = [
     "CampaignError",
     "CampaignResult",
     "MarginsError",
+    "OutputFolderRefused",
     "ParameterError",
     "Result",
     "Scenario",
@@ -228,6 +233,15 @@ class Trajectory(Mapping):
         return f"afsmc.Trajectory({self.rows} rows × {len(self)} columns)"
 
 
+def _metric_cell(metrics: dict, prefix: str) -> str:
+    """The metric whose key starts with `prefix`, with the unit its key ends in: "52.6 (deg·s)"."""
+    for key, value in metrics.items():
+        if key.startswith(prefix) and isinstance(value, (int, float)):
+            unit = key[len(prefix):].replace("_per_", "/").replace("_", "·")
+            return f"{value:.4g} ({html.escape(unit)})"
+    return ""
+
+
 class Result:
     """What a run gives: its ``status`` ("finished" or "diverged", with ``reason`` and the time
     ``t_end``), whether it ``passed`` its acceptance, its ``trajectory`` and its ``metrics``
@@ -264,6 +278,41 @@ class Result:
         if self._metrics is None:
             self._metrics = json.loads(self._handle.metrics_json())
         return self._metrics
+
+    def save(self, out: Union[str, PathLike], *, force: bool = False,
+             figures: bool = True) -> pathlib.Path:
+        """Writes the folder ``afsmc run --out OUT`` writes (docs/outputs.md): trajectory.csv,
+        metrics.json, scenario.resolved.toml, spectrum.csv, and with ``figures`` the figures
+        (gnuplot, the CLI's own). Published whole or not at all; a folder that is not an afsmc
+        output is replaced only with ``force`` (OutputFolderRefused, a FileExistsError,
+        otherwise), never the working folder or its parents. Figures that could not be drawn are
+        named in a warning (the folder holds their scripts). Returns the folder."""
+        failed = self._handle.save(os.fspath(out), force, figures)
+        if failed:
+            warnings.warn(f"{len(failed)} figure(s) not drawn: {', '.join(failed)}", stacklevel=2)
+        return pathlib.Path(out)
+
+    def _repr_html_(self) -> str:
+        """The verdict and each channel's metrics, for a notebook."""
+        verdict = "passed" if self.passed else "NOT passed"
+        colour = "#1b7837" if self.passed else "#b2182b"
+        head = (f"<p><b>{html.escape(self.scenario.name)}</b>: {html.escape(self.status)} at "
+                f"t = {self.t_end:.2f} s, acceptance <b style='color:{colour}'>{verdict}</b>"
+                f"{': ' + html.escape(self.reason) if self.reason else ''}</p>")
+        acceptance = self.metrics.get("acceptance", {})
+        rows = ["<tr><th>channel</th><th>held</th><th>max error once settled</th>"
+                "<th>tolerance</th><th>IAE</th><th>actuator variation</th></tr>"]
+        for name, a in acceptance.items():
+            if not isinstance(a, dict):
+                continue
+            m = self.metrics.get(name, {})
+            unit = html.escape(str(a.get("unit", "")))
+            cells = [html.escape(name), "yes" if a.get("passed") else "<b>no</b>",
+                     f"{a.get('max_settled_error', math.nan):.4g} {unit}",
+                     f"{a.get('tolerance', math.nan):.4g} {unit}",
+                     _metric_cell(m, "iae_"), _metric_cell(m, "actuator_variation_")]
+            rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+        return head + f"<table>{''.join(rows)}</table>"
 
     def __repr__(self) -> str:
         return (f"afsmc.Result({self.scenario.name!r}: {self.status}, "

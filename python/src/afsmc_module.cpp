@@ -37,7 +37,9 @@
 #include "afsmc_io/column_digest.hpp"
 #include "afsmc_io/compare.hpp"
 #include "afsmc_io/comparison_plan.hpp"
+#include "afsmc_io/figures.hpp"
 #include "afsmc_io/margins.hpp"
+#include "afsmc_io/output_folder.hpp"
 #include "afsmc_io/run_outputs.hpp"
 #include "afsmc_io/scenario_file.hpp"
 #include "plants/remus100/remus100.hpp"
@@ -343,6 +345,32 @@ py::array column(const py::object& owner, const RunHandle& r, const std::string&
                         {static_cast<py::ssize_t>(sizeof(double))}, values.data(), owner);
   a.attr("flags").attr("writeable") = false;
   return a;
+}
+
+//! Result.save: the folder `afsmc run --out` writes, from the run kept in memory, published
+//! whole or not at all (io::OutputFolder: a foreign folder only with `force`). The names of the
+//! figures that were asked for and not drawn (the folder holds their scripts).
+std::vector<std::string> save_run(const RunHandle& r, const std::string& out, bool force,
+                                  bool figures) {
+  const py::gil_scoped_release release;
+  const std::filesystem::path target(out);
+  afsmc::io::OutputFolder folder(target, {"Result.save", force});
+  const afsmc::Scenario& s = r.scenario->read.scenario;
+  afsmc::io::write_run_files(folder.path(), *r.run, s);
+  std::vector<std::string> failed;
+  if (figures) {
+    const auto columns = r.run->columns();
+    afsmc::io::FigureSet set = afsmc::io::run_figure_set(
+        folder.path(), std::vector<std::string>(columns.begin(), columns.end()),
+        afsmc::io::figure_options(s, *r.run));
+    set.shown = target / "figures";
+    afsmc::io::FigureRenderer renderer;
+    renderer.add(std::move(set));
+    for (const afsmc::io::FigureReport& report : renderer.wait())
+      failed.insert(failed.end(), report.failed.begin(), report.failed.end());
+  }
+  folder.publish();
+  return failed;
 }
 
 //! A campaign and what it flew (the runs completed; all of them unless interrupted).
@@ -762,9 +790,11 @@ PYBIND11_MODULE(_afsmc, m) {
       .def_property_readonly("reason", [](const RunHandle& r) { return r.run->status().reason; })
       .def_property_readonly("acceptance_passed",
                              [](const RunHandle& r) { return r.run->acceptance().passed(); })
-      .def("metrics_json", [](const RunHandle& r) {
-        return afsmc::io::metrics_json(*r.run, r.scenario->read.scenario);
-      });
+      .def("metrics_json",
+           [](const RunHandle& r) {
+             return afsmc::io::metrics_json(*r.run, r.scenario->read.scenario);
+           })
+      .def("save", &save_run, py::arg("out"), py::arg("force"), py::arg("figures"));
   m.def("run", &fly, py::arg("scenario").none(false));
 
   afsmc::register_law<PythonLaw>();  // before any scenario is read: controller = "python"
@@ -779,6 +809,8 @@ PYBIND11_MODULE(_afsmc, m) {
   });
 
   py::register_exception<afsmc::io::CampaignError>(m, "CampaignError", PyExc_ValueError);
+  py::register_exception<afsmc::io::OutputFolderRefused>(m, "OutputFolderRefused",
+                                                         PyExc_FileExistsError);
   py::class_<CampaignHandle, std::shared_ptr<CampaignHandle>>(m, "CampaignHandle")
       .def_property_readonly("runs", [](const CampaignHandle& h) { return h.campaign->runs(); })
       .def_property_readonly("seed", [](const CampaignHandle& h) { return h.campaign->seed(); })

@@ -412,3 +412,33 @@ def test_margins_are_the_cli_s(tmp_path):
     assert 0.01 < cart["delay_margin_s"] < 0.08
     with pytest.raises(afsmc.MarginsError, match="--amplitude 0.9"):
         afsmc.margins(scenario, amplitude=0.9)
+
+
+def test_save_writes_the_cli_run_folder(tmp_path):
+    # The same scenario through `afsmc run --out` and Result.save: the same data files, byte for
+    # byte, and the figures; a foreign folder is refused without force.
+    scenario = SOURCE / "scenarios" / "paper-nominal.toml"
+    sets = ["simulation.duration_s=30"]
+    cli_out = cli_run(scenario, tmp_path / "cli", *sets)
+    r = afsmc.run(afsmc.load_scenario(scenario, overrides=sets))
+    saved = r.save(tmp_path / "py")
+    for name in ("trajectory.csv", "metrics.json", "scenario.resolved.toml", "spectrum.csv"):
+        assert (saved / name).read_bytes() == (cli_out / name).read_bytes(), name
+    assert (saved / "figures" / "depth.png").stat().st_size > 1000
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("not afsmc's")
+    with pytest.raises(afsmc.OutputFolderRefused):
+        r.save(foreign, figures=False)
+    assert (foreign / "notes.txt").read_text() == "not afsmc's"
+    r.save(saved, figures=False)  # its own earlier output: replaced
+    assert not (saved / "figures").exists()
+
+
+def test_a_result_shows_its_verdict_and_metrics_as_html():
+    r = afsmc.run(afsmc.load_scenario(SOURCE / "scenarios" / "paper-nominal.toml",
+                                      overrides={"simulation.duration_s": 30}))
+    page = r._repr_html_()
+    assert "paper-nominal" in page and ("passed" in page)
+    assert "<td>depth</td>" in page and "<td>heading</td>" in page
+    assert "(m·s)" in page and "(deg/s)" in page

@@ -224,13 +224,29 @@ RunWriter::RunWriter(RunWriter&&) noexcept = default;
 RunWriter& RunWriter::operator=(RunWriter&&) noexcept = default;
 RunWriter::~RunWriter() = default;
 
+namespace {
+
+// What follows trajectory.csv once a run has ended.
+void write_after_the_run(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s,
+                         std::string_view margins) {
+  write_file_atomically(dir / "scenario.resolved.toml", to_toml(s));
+  if (const std::string spectrum = spectrum_csv(run); !spectrum.empty())
+    write_file_atomically(dir / "spectrum.csv", spectrum);
+  write_file_atomically(dir / "metrics.json", metrics_json(run, s, margins));
+}
+
+}  // namespace
+
 void RunWriter::finish(const sim::Run& run, const Scenario& s, std::string_view margins) {
   if (background_) background_->finish();
   trajectory_->finish();
-  write_file_atomically(dir_ / "scenario.resolved.toml", to_toml(s));
-  if (const std::string spectrum = spectrum_csv(run); !spectrum.empty())
-    write_file_atomically(dir_ / "spectrum.csv", spectrum);
-  write_file_atomically(dir_ / "metrics.json", metrics_json(run, s, margins));
+  write_after_the_run(dir_, run, s, margins);
+}
+
+void write_run_files(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "trajectory.csv", trajectory_csv(run.trajectory()));
+  write_after_the_run(dir, run, s, {});
 }
 
 }  // namespace afsmc::io

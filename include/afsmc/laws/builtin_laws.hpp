@@ -113,9 +113,15 @@ void describe_laws(schema::Visitor& v, ChannelLawConfig& c, std::string_view con
             ...);
       },
       c.builtin);
+  // A registered law's table is an optional one, present when the law flies or holds a value of
+  // its own: a resolved scenario is then written without the tables of laws it does not need,
+  // and reads back in a program that lacks them (the CLI reads what the Python package wrote).
   for (CustomLawConfig& custom : c.custom) {
     const LawInfo& info = custom.info();
-    v.table(info.name, info.doc, [&, &custom = custom](schema::Visitor& t) {
+    bool present = info.name == c.controller;
+    for (const auto& e : LawRegistry::instance().entries())
+      if (e.info == &info) present = present || !(custom == CustomLawConfig(e.make_config()));
+    v.optional_table(info.name, present, info.doc, [&, &custom = custom](schema::Visitor& t) {
       extra(info, t);
       custom.get().describe(t);
     });

@@ -34,6 +34,12 @@ namespace afsmc::io {
 //! The column of spectrum.csv that holds `channel`'s density, e.g. "psd_delta_s_deg2_per_hz".
 [[nodiscard]] std::string spectrum_column(const sim::ChannelSpec& channel);
 
+//! A flown run's files in `dir` (created if needed) from the trajectory it kept in memory
+//! (sim::Run::trajectory): trajectory.csv, spectrum.csv, metrics.json, scenario.resolved.toml —
+//! the bytes RunWriter writes while a run flies. `dir` is meant to be a staging folder
+//! (OutputFolder). std::runtime_error naming a file it could not write.
+void write_run_files(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s);
+
 class CsvWriter;
 }  // namespace afsmc::io
 namespace afsmc::sim {
