@@ -223,6 +223,12 @@ class Trajectory(Mapping):
         """How many rows were logged."""
         return self._handle.rows
 
+    @property
+    def units(self) -> dict:
+        """The unit of each column the run knows one for (SI: "s", "m", "rad", "N·m" …): the
+        time, the plant's state, each channel's output, reference and actuator."""
+        return dict(self._handle.column_units)
+
     def to_pandas(self):
         """The columns as a pandas DataFrame (pandas is optional: ImportError without it)."""
         import pandas  # noqa: PLC0415 - optional dependency
@@ -231,6 +237,15 @@ class Trajectory(Mapping):
 
     def __repr__(self) -> str:
         return f"afsmc.Trajectory({self.rows} rows × {len(self)} columns)"
+
+
+def _shown(unit: str) -> tuple[float, str]:
+    """The factor and unit a value in `unit` is shown in: radians as degrees."""
+    if unit == "rad":
+        return 180.0 / math.pi, "deg"
+    if unit == "rad/s":
+        return 180.0 / math.pi, "deg/s"
+    return 1.0, unit
 
 
 def _metric_cell(metrics: dict, prefix: str) -> str:
@@ -291,6 +306,55 @@ class Result:
         if failed:
             warnings.warn(f"{len(failed)} figure(s) not drawn: {', '.join(failed)}", stacklevel=2)
         return pathlib.Path(out)
+
+    def plot(self):
+        """A matplotlib figure of the run, one column per channel: the output against its
+        reference (with the acceptance's tolerance band over the window it is judged on), and
+        below it the actuator as the steps it is held in, its limits dashed.
+        Angles in degrees; the axes in words with units. Returns the Figure."""
+        import matplotlib.pyplot as plt
+
+        channels = self._handle.channels
+        words = self._handle.column_words
+        t = self.trajectory["t"]
+        fig, axes = plt.subplots(2, len(channels), figsize=(5.2 * len(channels), 5.6),
+                                 sharex=True, squeeze=False, layout="constrained")
+        for j, c in enumerate(channels):
+            scale, unit = _shown(c["unit"])
+            top = axes[0][j]
+            top.plot(t, self.trajectory[c["reference"]] * scale, color="0.45", ls="--",
+                     lw=1.2, label="reference")
+            top.plot(t, self.trajectory[c["output"]] * scale, color="#0072b2", lw=1.4,
+                     label=words.get(c["output"], f"{c['name']} ({c['output']})"))
+            judged = self.metrics.get("acceptance", {}).get(c["name"], {})
+            tolerance, since = judged.get("tolerance"), judged.get("judged_from_s")
+            if tolerance is not None and since is not None:  # in the unit shown (deg for rad)
+                window = t >= since
+                reference = self.trajectory[c["reference"]][window] * scale
+                top.fill_between(t[window], reference - tolerance, reference + tolerance,
+                                 color="#cc79a7", alpha=0.25, lw=0,
+                                 label=f"tolerance ±{tolerance:g} {unit} (from {since:g} s)")
+            top.set_ylabel(f"{c['name']} [{unit}]")
+            top.legend(loc="best", fontsize="small", framealpha=0.9)
+            top.grid(alpha=0.3)
+            a_scale, a_unit = _shown(c["actuator_unit"])
+            bottom = axes[1][j]
+            limit = c["actuator_limit"]
+            if math.isfinite(limit):
+                for sign in (1, -1):
+                    bottom.axhline(sign * limit * a_scale, color="#d55e00", ls="--", lw=1,
+                                   label="limit" if sign > 0 else None)
+            actuator = words.get(c["actuator"], f"{c['name']} actuator ({c['actuator']})")
+            bottom.step(t, self.trajectory[c["actuator"]] * a_scale, where="post",
+                        color="#009e73", lw=1.1, label=actuator)
+            bottom.set_ylabel(f"{actuator} [{a_unit}]")
+            bottom.set_xlabel("time [s]")
+            bottom.legend(loc="upper right", fontsize="small", framealpha=0.9)
+            bottom.grid(alpha=0.3)
+        verdict = "passed" if self.passed else "NOT passed"
+        fig.suptitle(f"{self.scenario.name}: {self.status} at t = {self.t_end:.1f} s, "
+                     f"acceptance {verdict}")
+        return fig
 
     def _repr_html_(self) -> str:
         """The verdict and each channel's metrics, for a notebook."""

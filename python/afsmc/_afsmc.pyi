@@ -35,6 +35,9 @@ class RunHandle:
     def column(self, name: str) -> npt.NDArray[np.float64]: ...
     def metrics_json(self) -> str: ...
     def save(self, out: str, force: bool, figures: bool) -> list[str]: ...
+    channels: list[dict]
+    column_units: dict[str, str]
+    column_words: dict[str, str]
 
 class CampaignHandle:
     runs: int

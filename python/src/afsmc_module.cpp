@@ -347,6 +347,49 @@ py::array column(const py::object& owner, const RunHandle& r, const std::string&
   return a;
 }
 
+//! The run's channels (sim::ChannelSpec) as dicts: name, output, reference, actuator, unit,
+//! actuator_unit, actuator_limit (SI), angle.
+py::list channel_dicts(const RunHandle& r) {
+  py::list out;
+  for (std::size_t c = 0; c < r.run->channel_count(); ++c) {
+    const afsmc::sim::ChannelSpec& s = r.run->channel(c);
+    py::dict d;
+    d["name"] = s.name;
+    d["output"] = s.output;
+    d["reference"] = s.reference;
+    d["actuator"] = s.actuator;
+    d["unit"] = s.unit;
+    d["actuator_unit"] = s.actuator_unit;
+    d["actuator_limit"] = s.actuator_limit;
+    d["angle"] = s.angle;
+    out.append(d);
+  }
+  return out;
+}
+
+//! The unit of every column the run describes: t, the plant's columns (sim::ColumnInfo), each
+//! channel's output and reference (its unit) and actuator.
+std::map<std::string, std::string> column_units(const RunHandle& r) {
+  std::map<std::string, std::string> units{{"t", "s"}};
+  for (const afsmc::sim::ColumnInfo& i : r.run->column_info())
+    if (!i.unit.empty()) units[i.name] = i.unit;
+  for (std::size_t c = 0; c < r.run->channel_count(); ++c) {
+    const afsmc::sim::ChannelSpec& s = r.run->channel(c);
+    units[s.output] = s.unit;
+    units[s.reference] = s.unit;
+    units[s.actuator] = s.actuator_unit;
+  }
+  return units;
+}
+
+//! The plant's columns in words (sim::ColumnInfo: "beam angle"), for the figures.
+std::map<std::string, std::string> column_words(const RunHandle& r) {
+  std::map<std::string, std::string> words;
+  for (const afsmc::sim::ColumnInfo& i : r.run->column_info())
+    if (!i.words.empty()) words[i.name] = i.words;
+  return words;
+}
+
 //! Result.save: the folder `afsmc run --out` writes, from the run kept in memory, published
 //! whole or not at all (io::OutputFolder: a foreign folder only with `force`). The names of the
 //! figures that were asked for and not drawn (the folder holds their scripts).
@@ -794,7 +837,10 @@ PYBIND11_MODULE(_afsmc, m) {
            [](const RunHandle& r) {
              return afsmc::io::metrics_json(*r.run, r.scenario->read.scenario);
            })
-      .def("save", &save_run, py::arg("out"), py::arg("force"), py::arg("figures"));
+      .def("save", &save_run, py::arg("out"), py::arg("force"), py::arg("figures"))
+      .def_property_readonly("channels", &channel_dicts)
+      .def_property_readonly("column_units", &column_units)
+      .def_property_readonly("column_words", &column_words);
   m.def("run", &fly, py::arg("scenario").none(false));
 
   afsmc::register_law<PythonLaw>();  // before any scenario is read: controller = "python"

@@ -442,3 +442,28 @@ def test_a_result_shows_its_verdict_and_metrics_as_html():
     assert "paper-nominal" in page and ("passed" in page)
     assert "<td>depth</td>" in page and "<td>heading</td>" in page
     assert "(m·s)" in page and "(deg/s)" in page
+
+
+@pytest.mark.parametrize("name", ["paper-nominal.toml", "cart-pole.toml"])
+def test_plot_draws_each_channel_with_its_actuator_as_steps_and_limits(name, tmp_path):
+    r = afsmc.run(afsmc.load_scenario(SOURCE / "scenarios" / name,
+                                      overrides={"simulation.duration_s": 10}))
+    channels = r._handle.channels
+    fig = r.plot()
+    axes = fig.axes
+    assert len(axes) == 2 * len(channels)
+    units = r.trajectory.units
+    for j, c in enumerate(channels):
+        top, bottom = axes[j], axes[len(channels) + j]
+        shown = {"rad": "deg"}.get(c["unit"], c["unit"])
+        assert top.get_ylabel() == f"{c['name']} [{shown}]"
+        assert units[c["output"]] == c["unit"] and units[c["actuator"]] == c["actuator_unit"]
+        assert any(line.get_drawstyle() == "steps-post" for line in bottom.get_lines())
+        assert bottom.get_xlabel() == "time [s]"
+        assert any(str(h.get_label()).startswith("tolerance ±") for h in top.collections)
+        if math.isfinite(c["actuator_limit"]):
+            labels = [line.get_label() for line in bottom.get_lines()]
+            assert "limit" in labels
+    fig.savefig(tmp_path / "plot.png", dpi=80)
+    assert (tmp_path / "plot.png").stat().st_size > 5000
+    assert units["t"] == "s"
