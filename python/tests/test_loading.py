@@ -1,7 +1,6 @@
 """Importing afsmc where it cannot work says so in one line: a Python without numpy, or one the
 extension was not built for (python/afsmc/_loading.py)."""
 
-import os
 import subprocess
 import sys
 
@@ -10,9 +9,8 @@ from afsmc import _loading
 
 def test_a_python_without_numpy_is_told_in_one_line():
     # -S: no site-packages, so neither numpy nor anything else installed: the stdlib alone.
-    env = dict(os.environ)
-    done = subprocess.run([sys.executable, "-S", "-c", "import afsmc"], env=env,
-                          capture_output=True, text=True, check=False)
+    done = subprocess.run([sys.executable, "-S", "-c", "import afsmc"], capture_output=True,
+                          text=True, check=False)
     assert done.returncode == 1
     last = done.stderr.strip().splitlines()[-1]
     assert last.startswith("ImportError: afsmc needs numpy"), done.stderr
