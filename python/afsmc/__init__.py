@@ -297,8 +297,8 @@ class Result:
     def save(self, out: Union[str, PathLike], *, force: bool = False,
              figures: bool = True) -> pathlib.Path:
         """Writes the folder ``afsmc run --out OUT`` writes (docs/outputs.md): trajectory.csv,
-        metrics.json, scenario.resolved.toml, spectrum.csv, and with ``figures`` the figures
-        (gnuplot, the CLI's own). Published whole or not at all; a folder that is not an afsmc
+        metrics.json, scenario.resolved.toml, spectrum.csv, actuator_window.csv, and with
+        ``figures`` the figures (gnuplot, the CLI's own). Published whole or not at all; a folder that is not an afsmc
         output is replaced only with ``force`` (OutputFolderRefused, a FileExistsError,
         otherwise), never the working folder or its parents. Figures that could not be drawn are
         named in a warning (the folder holds their scripts). Returns the folder."""

@@ -422,7 +422,8 @@ def test_save_writes_the_cli_run_folder(tmp_path):
     cli_out = cli_run(scenario, tmp_path / "cli", *sets)
     r = afsmc.run(afsmc.load_scenario(scenario, overrides=sets))
     saved = r.save(tmp_path / "py")
-    for name in ("trajectory.csv", "metrics.json", "scenario.resolved.toml", "spectrum.csv"):
+    for name in ("trajectory.csv", "metrics.json", "scenario.resolved.toml", "spectrum.csv",
+                 "actuator_window.csv"):
         assert (saved / name).read_bytes() == (cli_out / name).read_bytes(), name
     assert (saved / "figures" / "depth.png").stat().st_size > 1000
     foreign = tmp_path / "mine"

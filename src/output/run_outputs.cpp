@@ -150,6 +150,30 @@ std::string spectrum_csv(const sim::Run& run) {
   return out;
 }
 
+std::string actuator_window_csv(const sim::Run& run) {
+  std::vector<sim::ActuatorWindowResult> windows;
+  std::string out;
+  for (std::size_t c = 0; c < run.channel_count(); ++c) {
+    windows.push_back(run.actuator_window(c));
+    if (windows.back().size() < 2 || windows.back().size() != windows.front().size()) return {};
+    const std::string& a = run.channel(c).actuator;
+    out += fmt::format("{}t_{},{},{}_cmd", c ? "," : "", a, a, a);
+  }
+  if (windows.empty()) return {};
+  out += '\n';
+  std::vector<double> values(3 * windows.size());
+  std::vector<char> line(csv_line_max(values.size()));
+  for (std::size_t i = 0; i < windows.front().size(); ++i) {
+    for (std::size_t c = 0; c < windows.size(); ++c) {
+      values[3 * c] = windows[c].t[i];
+      values[3 * c + 1] = windows[c].actual[i];
+      values[3 * c + 2] = windows[c].command[i];
+    }
+    out.append(line.data(), write_csv_line(line.data(), values));
+  }
+  return out;
+}
+
 std::string metrics_json(const sim::Run& run, const Scenario& s, std::string_view margins) {
   const auto& status = run.status();
   std::string out = "{\n";
@@ -232,6 +256,8 @@ void write_after_the_run(const std::filesystem::path& dir, const sim::Run& run, 
   write_file_atomically(dir / "scenario.resolved.toml", to_toml(s));
   if (const std::string spectrum = spectrum_csv(run); !spectrum.empty())
     write_file_atomically(dir / "spectrum.csv", spectrum);
+  if (const std::string window = actuator_window_csv(run); !window.empty())
+    write_file_atomically(dir / "actuator_window.csv", window);
   write_file_atomically(dir / "metrics.json", metrics_json(run, s, margins));
 }
 

@@ -150,6 +150,11 @@ std::string limit_elements(bool titled, std::string_view limit, std::string_view
              : std::string("notitle"));
 }
 
+//! A period in words: "10 ms", "0.1 s".
+std::string period_words(double seconds) {
+  return seconds < 1.0 ? fmt::format("{:.4g} ms", seconds * 1e3) : fmt::format("{:.4g} s", seconds);
+}
+
 std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
                                        const FigureOptions& o) {
   if (!plan.has(f.actual) && !plan.has(f.command)) return std::nullopt;
@@ -162,18 +167,22 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
       "set ylabel {0}\n"
       "set xzeroaxis lt -1 lw 0.5\n",
       gp::quote(ylabel), f.limit);
-  const std::string command_title = fmt::format("command {} (where it differs)", f.command_symbol);
+  const FigureOptions::Zoom* zoom = plan.has(f.actual) ? o.zoom(f.actual) : nullptr;
+  // An actuator that is its command held shows the command's only difference from it, the
+  // one-sample skew of logging the command of t_k beside the position it reached at t_k: none.
+  const bool command_differs = zoom == nullptr || !zoom->follows;
   std::string body;
   // The whole run, with the zoomed window shaded.
   body += fmt::format(
       "  set multiplot\n"
       "  set lmargin at screen {0}\n  set rmargin at screen {1}\n"
-      "  set tmargin at screen {2}\n  set bmargin at screen 0.55\n"
-      "  set title {3} noenhanced\n"
-      "  unset xlabel\n  set autoscale xfix\n",
-      gp::kLeft, gp::kRight, gp::kTop,
-      gp::quote(heading_text(o, fmt::format("{}, actual and commanded", f.name))));
-  const bool zoom = plan.has(f.actual);
+      "  set tmargin at screen {2}\n  set bmargin at screen {3}\n"
+      "  set title {4} noenhanced\n"
+      "  {5}\n  set autoscale xfix\n",
+      gp::kLeft, gp::kRight, gp::kTop, zoom ? "0.55" : gp::number(gp::kBottom),
+      gp::quote(heading_text(o, command_differs ? fmt::format("{}, actual and commanded", f.name)
+                                                : fmt::format("{} (as logged)", f.name))),
+      zoom ? "unset xlabel" : "set xlabel 'time t [s]'");
   if (zoom)
     body += fmt::format(
         "  set object 1 rect from afsmc_zoom_{0}_from, graph 0 to afsmc_zoom_{0}_to, graph 1 "
@@ -181,34 +190,48 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
         f.actual);
   // The command first, the actual drawn over it: the line is never hidden under the points.
   std::vector<std::string> full;
-  if (plan.has(f.command))
-    full.push_back(element(plan.vs_time(f.command), "with points ls 3", command_title));
+  if (plan.has(f.command) && command_differs)
+    full.push_back(element(plan.vs_time(f.command), "with points ls 3",
+                           fmt::format("command {} (where it differs)", f.command_symbol)));
   if (plan.has(f.actual))
     full.push_back(element(plan.vs_time(f.actual), "with lines ls 1 lw 1",
                            fmt::format("actual {}", f.symbol)));
+  // The limit lines last: over the data that rides on them.
   body += "  if (has_limit) {\n    " + plot_command(full) + ", \\\n     " +
           limit_elements(true, f.limit, f.unit) + "\n  } else {\n    " + plot_command(full) +
           "\n  }\n";
   if (zoom) {
+    const std::string period = period_words(zoom->control_period);
+    const auto value = [&](std::string_view column) {
+      return f.degrees ? deg_of(column) : "(" + col(column) + ")";
+    };
+    const std::string data = "'../actuator_window.csv' using (column(\"t_" + f.actual + "\")):";
     body += fmt::format(
         "  unset object 1\n"
-        "  # The zoomed window: the {2} s where {0} varies most (the last {2} s if it never "
-        "moves).\n"
-        "  set tmargin at screen 0.40\n  set bmargin at screen {3}\n"
+        "  # The zoom, from ../actuator_window.csv: {1} over the last {0} control periods, at the\n"
+        "  # control rate.\n"
+        "  set tmargin at screen 0.40\n  set bmargin at screen {2}\n"
         "  set xlabel 'time t [s]'\n  set title offset 0, 0\n"
-        "  set title sprintf('zoom: %s %.4g–%.4g s', afsmc_zoom_{0}_busy ? 'the "
-        "{2} s of largest variation,' : 'the last {2} s (the {4} never moves),', "
-        "afsmc_zoom_{0}_from, afsmc_zoom_{0}_to)\n"
-        "  set xrange [afsmc_zoom_{0}_from:afsmc_zoom_{0}_to]\n",
-        f.actual, f.figure, gp::number(o.zoom_s), gp::kBottom, f.degrees ? "fin" : f.name);
+        "  set title sprintf('zoom: the last {0} control periods of {3}, %.6g–%.6g s{4}', "
+        "afsmc_zoom_{1}_from, afsmc_zoom_{1}_to)\n"
+        "  set xrange [afsmc_zoom_{1}_from:afsmc_zoom_{1}_to]\n"
+        "  set yrange [afsmc_zoom_{1}_lo:afsmc_zoom_{1}_hi]\n"
+        "  set datafile separator ','\n  set datafile columnheaders\n",
+        zoom->periods, f.actual, gp::kBottom, period, zoom->moves ? "" : " (it does not move)");
     std::vector<std::string> window;
-    if (plan.has(f.command))
-      window.push_back(element(plan.vs_time(f.command), "with points ls 3 pt 6 ps 0.9 lw 1.5", ""));
-    window.push_back(
-        element(plan.vs_time(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.45", ""));
+    if (zoom->follows) {
+      window.push_back(element(data + value(f.command), "with steps ls 1 lw 1.5",
+                               fmt::format("{} = its command, held over each period", f.symbol)));
+    } else {
+      window.push_back(element(data + value(f.command), "with steps ls 3 lw 1.2",
+                               fmt::format("command {}, held", f.command_symbol)));
+      window.push_back(element(data + value(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.4",
+                               fmt::format("actual {}, every {}", f.symbol, period)));
+    }
     body += "  if (has_limit) {\n    " + plot_command(window) + ", \\\n     " +
             limit_elements(false, f.limit, f.unit) + "\n  } else {\n    " + plot_command(window) +
-            "\n  }\n";
+            "\n  }\n"
+            "  set datafile separator whitespace\n  set datafile nocolumnheaders\n";
   }
   body += "  unset multiplot\n";
   s += gp::multi_output(f.figure, body);
@@ -267,8 +290,6 @@ std::string common_script(const SeriesPlan& plan, const FigureOptions& options,
       "# figure in one session). Edit a series here and every figure follows.\n";
   s += gp::style();
   s += limits;
-  s += fmt::format("afsmc_zoom = {}  # the fin figures' zoomed window [s]\n",
-                   gp::number(options.zoom_s > 0 ? options.zoom_s : 5.0));
   s += "if (!exists(\"afsmc_series_of\") || afsmc_series_of ne GPVAL_PWD) {\n"
        "  set datafile separator ','\n"
        "  set datafile columnheaders\n"
@@ -296,40 +317,42 @@ std::string common_script(const SeriesPlan& plan, const FigureOptions& options,
       s += ":" + series.expr;
     s += " with table\n  unset table\n";
   }
+  // The zoomed window of each fin, from ../actuator_window.csv.
+  for (const Fin& f : fins) {
+    const FigureOptions::Zoom* zoom = plan.has(f.actual) ? options.zoom(f.actual) : nullptr;
+    if (zoom == nullptr) continue;
+    const std::string value = f.degrees ? "deg(column(\"{}\"))" : "column(\"{}\")";
+    const auto of = [&](std::string_view column) {
+      return fmt::format(fmt::runtime(value), column);
+    };
+    // Its y range: the samples' (actual and command), within ±1.18 × the limit, at least 2 % of
+    // it, padded.
+    s += fmt::format(
+        "  # {0}: its last {1} control periods (the zoom of {2}.gp), the values' range\n"
+        "  stats '../actuator_window.csv' using (column(\"t_{0}\")) nooutput\n"
+        "  afsmc_zoom_{0}_from = STATS_min\n  afsmc_zoom_{0}_to = STATS_max\n"
+        "  stats '../actuator_window.csv' using ({3}) nooutput\n"
+        "  afsmc_lo = STATS_min\n  afsmc_hi = STATS_max\n"
+        "  stats '../actuator_window.csv' using ({4}) nooutput\n"
+        "  afsmc_lo = STATS_min < afsmc_lo ? STATS_min : afsmc_lo\n"
+        "  afsmc_hi = STATS_max > afsmc_hi ? STATS_max : afsmc_hi\n"
+        "  if ({5} == {5}) {{\n"
+        "    afsmc_lo = afsmc_lo < -1.18*{5} ? -1.18*{5} : afsmc_lo\n"
+        "    afsmc_hi = afsmc_hi > 1.18*{5} ? 1.18*{5} : afsmc_hi\n"
+        "    # at least 2 % of the limit: a motion far below it shows as the flat line it is\n"
+        "    afsmc_mid = (afsmc_lo + afsmc_hi)/2\n"
+        "    if (afsmc_hi - afsmc_lo < 0.02*{5}) {{ afsmc_lo = afsmc_mid - 0.01*{5}; "
+        "afsmc_hi = afsmc_mid + 0.01*{5} }}\n"
+        "  }}\n"
+        "  afsmc_pad = afsmc_hi > afsmc_lo ? 0.08*(afsmc_hi - afsmc_lo) : "
+        "(abs(afsmc_lo) > 0 ? 0.05*abs(afsmc_lo) : 1)\n"
+        "  afsmc_zoom_{0}_lo = afsmc_lo - afsmc_pad\n  afsmc_zoom_{0}_hi = afsmc_hi + afsmc_pad\n",
+        f.actual, zoom->periods, f.figure, of(f.actual), of(f.command), f.limit);
+  }
   // The datablocks are whitespace-separated and have no header line.
   s += "  set datafile separator whitespace\n"
-       "  set datafile nocolumnheaders\n";
-  // The zoomed window of each fin: where its total variation over afsmc_zoom is largest (the
-  // last window when it never moves); a ring of cumulative variations, in one pass.
-  for (const Fin& f : fins) {
-    if (!plan.has(f.actual)) continue;
-    const std::string block = plan.block_of(f.actual);
-    const int c = plan.column(f.actual);
-    s += fmt::format(
-        "  # {0}: the {1} s window of largest total variation (zoomed panel of {2}.gp)\n"
-        "  stats {3} using 1 nooutput\n"
-        "  afsmc_t_first = STATS_min\n  afsmc_t_last = STATS_max\n  afsmc_n = STATS_records\n"
-        "  afsmc_dt = afsmc_n > 1 ? (afsmc_t_last - afsmc_t_first)/(afsmc_n - 1) : 1\n"
-        "  afsmc_w = int(floor(afsmc_zoom/afsmc_dt + 0.5))\n"
-        "  afsmc_w = afsmc_w < 1 ? 1 : afsmc_w\n"
-        "  array afsmc_ring[afsmc_w]\n"
-        "  afsmc_i = 0\n  afsmc_tv = 0\n  afsmc_prev = 0\n  afsmc_best = 0\n"
-        "  afsmc_best_t = afsmc_t_last\n"
-        "  stats {3} using (afsmc_i = afsmc_i + 1, afsmc_tv = afsmc_tv + (afsmc_i > 1 ? "
-        "abs(${4} - afsmc_prev) : 0), afsmc_prev = ${4}, afsmc_k = afsmc_i % afsmc_w + 1, "
-        "(afsmc_i > afsmc_w && afsmc_tv - afsmc_ring[afsmc_k] > afsmc_best) ? (afsmc_best = "
-        "afsmc_tv - afsmc_ring[afsmc_k], afsmc_best_t = $1) : 0, afsmc_ring[afsmc_k] = afsmc_tv, "
-        "0) nooutput\n"
-        "  afsmc_zoom_{0}_to = afsmc_best_t\n"
-        "  afsmc_zoom_{0}_from = afsmc_best_t - afsmc_w*afsmc_dt\n"
-        "  afsmc_zoom_{0}_from = afsmc_zoom_{0}_from < afsmc_t_first ? afsmc_t_first : "
-        "afsmc_zoom_{0}_from\n"
-        "  afsmc_zoom_{0}_to = afsmc_zoom_{0}_to > afsmc_zoom_{0}_from ? afsmc_zoom_{0}_to : "
-        "afsmc_zoom_{0}_from + 1\n"
-        "  afsmc_zoom_{0}_busy = afsmc_best > 0\n",
-        f.actual, gp::number(options.zoom_s), f.figure, block, c);
-  }
-  s += "  afsmc_series_of = GPVAL_PWD\n"
+       "  set datafile nocolumnheaders\n"
+       "  afsmc_series_of = GPVAL_PWD\n"
        "}\n"
        "set datafile separator whitespace\n"
        "set datafile nocolumnheaders\n";

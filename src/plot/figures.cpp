@@ -253,6 +253,11 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
       ch.s_unit = run.sliding_spec(c).unit;
     }
     o.channels.push_back(std::move(ch));
+    const sim::ActuatorWindowResult w = run.actuator_window(c);
+    if (w.size() >= 2)
+      o.zooms.push_back({run.channel(c).actuator, w.size() - 1,
+                         scenario.simulation.control_period_s, w.follows_command(),
+                         w.variation() > 0.0});
   }
   const std::vector<sim::SpectrumResult> spectra = writable_spectra(run);
   if (spectra.empty()) return o;

@@ -2,7 +2,7 @@
 # outputs_documented.sh AFSMC SOURCE_DIR WORKDIR: every column and key the commands write is
 # listed in docs/outputs.md (as `name`), so that the page cannot fall behind the program. Runs
 # every built-in law, a comparison, a small campaign and the margins, collects the names of trajectory.csv,
-# metrics.json, comparison.csv/json, runs.csv, envelope.csv and summary.json, and looks each up.
+# actuator_window.csv, metrics.json, comparison.csv/json, runs.csv, envelope.csv and summary.json, and looks each up.
 # A law's parameters in metrics.json are its scenario keys: they may be documented in
 # docs/scenarios.md (the key reference) instead.
 set -uo pipefail
@@ -79,6 +79,11 @@ spectra = glob.glob("run-*/spectrum.csv")
 if not spectra:
     missing.append("no run wrote spectrum.csv")
 for path in spectra:
+    check(header(path), path)
+windows = glob.glob("run-*/actuator_window.csv")
+if not windows:
+    missing.append("no run wrote actuator_window.csv")
+for path in windows:
     check(header(path), path)
 for path in glob.glob("run-*/metrics.json"):
     m = json.load(open(path))

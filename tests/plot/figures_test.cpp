@@ -121,6 +121,18 @@ fs::path make_run_dir(const std::string& test, const std::vector<std::string>& c
       row.push_back(synthetic(c, 0.5 * k));
     out << fmt::format("{}\n", fmt::join(row, ","));
   }
+  // The actuators' last 100 control periods (10 ms) to the log's last sample: the stern planes
+  // chattering at the limit as their command held (δ_s(t_k+1) = its command at t_k), the
+  // rudders lagging behind theirs.
+  std::ofstream window(dir / "actuator_window.csv");
+  window << "t_delta_s,delta_s,delta_s_cmd,t_delta_r,delta_r,delta_r_cmd\n";
+  const double end = 0.5 * (rows - 1);
+  const auto chatter = [](int i) { return (i % 3 == 0 ? 1 : -1) * kLimit; };
+  for (int i = 0; i <= 100; ++i) {
+    const double t = end - 0.01 * (100 - i);
+    window << fmt::format("{},{},{},{},{},{}\n", t, chatter(i - 1), chatter(i), t,
+                          0.1 * std::sin(t), 0.1 * std::sin(t + 0.3));
+  }
   return dir;
 }
 
@@ -151,6 +163,8 @@ FigureOptions options(std::string title = "unit test", double limit = kLimit) {
       c.law.singletons.push_back(fmt::format("b_{}_{}", surface, k));
     o.channels.push_back(c);
   }
+  // The zooms a run of ideal stern planes and lagging rudders has (make_run_dir's window).
+  o.zooms = {{"delta_s", 100, 0.01, true, true}, {"delta_r", 100, 0.01, false, true}};
   return o;
 }
 
@@ -312,12 +326,29 @@ TEST(FigureScripts, FinFiguresDrawTheLimitsAZoomAndTheCommandOnlyWhereItDiffers)
     EXPECT_TRUE(contains(s, "-afsmc_fin_limit with lines ls 4"));
     EXPECT_TRUE(contains(s, "limit ±%.4g°"));
     EXPECT_TRUE(contains(s, "set multiplot"));
-    EXPECT_TRUE(contains(s, "zoom: "));
-    EXPECT_TRUE(contains(s, "(where it differs)"));
+    // The zoom from the control-rate samples, the command as the steps it is.
+    EXPECT_TRUE(contains(s, "zoom: the last 100 control periods of 10 ms"));
+    EXPECT_TRUE(contains(s, "'../actuator_window.csv' using (column(\"t_"));
+    EXPECT_TRUE(contains(s, "with steps"));
   }
-  EXPECT_TRUE(contains(text_of(scripts, "stern_planes"), "afsmc_zoom_delta_s_from"));
-  EXPECT_TRUE(contains(text_of(scripts, "rudders"), "afsmc_zoom_delta_r_from"));
+  // Ideal stern planes are their command held: one curve, no command markers.
+  const std::string& stern = text_of(scripts, "stern_planes");
+  EXPECT_TRUE(contains(stern, "δ_s = its command, held over each period"));
+  EXPECT_FALSE(contains(stern, "(where it differs)"));
+  // Lagging rudders: the command where it differs, the actual at every control sample.
+  const std::string& rudders = text_of(scripts, "rudders");
+  EXPECT_TRUE(contains(rudders, "(where it differs)"));
+  EXPECT_TRUE(contains(rudders, "actual δ_r, every 10 ms"));
+  EXPECT_TRUE(contains(common, "afsmc_zoom_delta_s_from"));
+  EXPECT_TRUE(contains(common, "afsmc_zoom_delta_r_hi"));
   EXPECT_TRUE(contains(text_of(scripts, "summary"), "afsmc_fin_limit with lines ls 4"));
+  // Without a window (no actuator_window.csv): the whole run only, the command where it differs.
+  FigureOptions unzoomed = options();
+  unzoomed.zooms.clear();
+  const auto plain = figure_scripts(all_columns(), unzoomed);
+  EXPECT_FALSE(contains(text_of(plain, "stern_planes"), "zoom: "));
+  EXPECT_FALSE(contains(text_of(plain, "common"), "actuator_window.csv"));
+  EXPECT_TRUE(contains(text_of(plain, "stern_planes"), "(where it differs)"));
   // Without a limit: none drawn.
   const FigureOptions no_limit = options("unit test", std::numeric_limits<double>::infinity());
   EXPECT_TRUE(contains(text_of(figure_scripts(all_columns(), no_limit), "common"),
@@ -624,7 +655,7 @@ std::string gnuplot_output(const fs::path& dir, const std::string& commands) {
   return slurp(out);
 }
 
-TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedWhereTheFinIsBusiest) {
+TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedOnTheLastControlPeriods) {
   const fs::path dir = make_run_dir("series", all_columns());
   const FigureReport report = write_run_figures(dir, all_columns(), options());
   ASSERT_TRUE(report.failed.empty()) << report.message;
@@ -652,7 +683,9 @@ TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedWhereTheFinIsBusiest) {
                   "stats $series{2} using {3} nooutput\nprint 'ref ', STATS_min, ' ', STATS_max\n"
                   "stats $series{4} using {5} nooutput\nprint 'cmd ', STATS_records, ' ', "
                   "STATS_invalid\n"
-                  "print 'zoom ', afsmc_zoom_delta_s_from, ' ', afsmc_zoom_delta_s_to\n",
+                  "print 'zoom ', afsmc_zoom_delta_s_from, ' ', afsmc_zoom_delta_s_to\n"
+                  "print 'range ', afsmc_zoom_delta_s_lo, ' ', afsmc_zoom_delta_s_hi, ' ', "
+                  "afsmc_zoom_delta_r_lo, ' ', afsmc_zoom_delta_r_hi\n",
                   psi_block, psi, ref_block, psi_ref, dr_block, dr_cmd));
   std::istringstream in(out);
   std::map<std::string, std::vector<double>> got;
@@ -672,11 +705,22 @@ TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedWhereTheFinIsBusiest) {
   // δ_r differs from its command before t = 10 s only (20 of 300 rows).
   EXPECT_EQ(got["cmd"].at(0), 20.0) << out;
   EXPECT_EQ(got["cmd"].at(1), 280.0) << out;
-  // δ_s chatters at the limit between 60 and 65 s: the zoomed window holds that stretch.
+  // The zoom is actuator_window.csv's last 100 control periods, to the log's end (149.5 s); its
+  // range the samples' (δ_s at ±13.6°; δ_r and its command) padded by 8 %.
   ASSERT_EQ(got["zoom"].size(), 2U) << out;
-  EXPECT_NEAR(got["zoom"][1] - got["zoom"][0], 5.0, 1e-9);
-  EXPECT_GE(got["zoom"][0], 55.0) << out;
-  EXPECT_LE(got["zoom"][1], 70.0) << out;
+  EXPECT_NEAR(got["zoom"][0], 148.5, 1e-9);
+  EXPECT_NEAR(got["zoom"][1], 149.5, 1e-9);
+  ASSERT_EQ(got["range"].size(), 4U) << out;
+  EXPECT_NEAR(got["range"][0], -13.6 - 0.08 * 27.2, 1e-9);
+  EXPECT_NEAR(got["range"][1], 13.6 + 0.08 * 27.2, 1e-9);
+  double lo = 1e9, hi = -1e9;  // δ_r and its command over the window [°]
+  for (int i = 0; i <= 100; ++i)
+    for (const double shift : {0.0, 0.3}) {
+      const double v = 0.1 * std::sin(148.5 + 0.01 * i + shift) * 180.0 / kPi;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  EXPECT_NEAR(got["range"][2], lo - 0.08 * (hi - lo), 1e-4);
+  EXPECT_NEAR(got["range"][3], hi + 0.08 * (hi - lo), 1e-4);
   fs::remove_all(dir);
 }
 

@@ -141,6 +141,37 @@ TEST(SampledLoop, AComputationDelayAppliesEachCommandLaterInClosedForm) {
   }
 }
 
+TEST(SampledLoop, KeepsTheActuatorsLastPeriodsAtTheControlRate) {
+  // Logged every 4th period, the window still has every control period: t_k, the actuator at
+  // t_k (the command of t_{k−1}, held) and the command of t_k, the last 100 periods of the run
+  // (a ramp to follow: the command never settles).
+  const double a = 0.8, b = 2.0, K = 1.5, Ts = 0.1, r = 1.0;
+  for (const int d : {0, 4}) {
+    afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> loop(
+        FirstOrderPlant(a, b, 0.0), Proportional{K}, {afsmc::RampReference{0.0, 0.1, 0.0}},
+        timing(30.0, Ts / 4, Ts, 4 * Ts, d * Ts / 4));
+    loop.run();
+    ASSERT_EQ(loop.status().code, RunStatus::Code::finished);
+    const afsmc::sim::ActuatorWindowResult w = loop.actuator_window(0);
+    ASSERT_EQ(w.size(), afsmc::sim::ActuatorWindowResult::capacity);
+    for (std::size_t i = 0; i < w.size(); ++i)
+      EXPECT_NEAR(w.t[i], 30.0 - Ts * static_cast<double>(w.size() - 1 - i), 1e-9) << i;
+    // Without delay the actuator is its command held; one period of delay shifts it by one more.
+    EXPECT_EQ(w.follows_command(), d == 0) << d;
+    if (d == 4) {
+      for (std::size_t i = 2; i < w.size(); ++i)
+        EXPECT_DOUBLE_EQ(w.actual[i], w.command[i - 2]) << i;
+    }
+  }
+  // Without the spectra (a campaign's runs) nothing is kept.
+  afsmc::sim::SampledLoop<FirstOrderPlant, Proportional> quiet(
+      FirstOrderPlant(a, b, 0.0), Proportional{K}, {afsmc::ConstantReference{r}},
+      timing(3.0, Ts, Ts, Ts));
+  quiet.keep_spectra(false);
+  quiet.run();
+  EXPECT_EQ(quiet.actuator_window(0).size(), 0U);
+}
+
 TEST(SampledLoop, AComputationDelayIsCheckedAgainstTheTiming) {
   using afsmc::sim::LoopTiming;
   EXPECT_NO_THROW((void)LoopTiming::of({5.0, 0.01, 0.1, 0.1, 1, 1.0}));  // 10 periods

@@ -76,6 +76,9 @@ class Run {
   [[nodiscard]] virtual const SlidingSpec& sliding_spec(std::size_t c) const noexcept = 0;
   //! The power spectral density of channel c's actual actuator (Welch, over the run so far).
   [[nodiscard]] virtual SpectrumResult spectrum(std::size_t c) const noexcept = 0;
+  //! Channel c's actual actuator and command at the control rate over the run's last control
+  //! periods (sim::ActuatorWindow); no samples when the spectra are not kept.
+  [[nodiscard]] virtual ActuatorWindowResult actuator_window(std::size_t c) const noexcept = 0;
   //! The intervals during which channel c's reference moves (acceptance windows).
   [[nodiscard]] virtual std::vector<TimeInterval> transitions(std::size_t c) const = 0;
   //! Channel c's law, its parameters and final state (metrics.json).
@@ -146,6 +149,9 @@ class LoopRun final : public Run {
   }
   [[nodiscard]] SpectrumResult spectrum(std::size_t c) const noexcept override {
     return loop_.spectrum(c);
+  }
+  [[nodiscard]] ActuatorWindowResult actuator_window(std::size_t c) const noexcept override {
+    return loop_.actuator_window(c);
   }
   [[nodiscard]] std::vector<TimeInterval> transitions(std::size_t c) const override {
     return afsmc::transitions(loop_.references()[c]);

@@ -19,6 +19,7 @@
 
 #include "afsmc/reference/reference_signal.hpp"
 #include "afsmc/report_sink.hpp"
+#include "afsmc/sim/actuator_window.hpp"
 #include "afsmc/sim/channel_metrics.hpp"
 #include "afsmc/sim/channel_spec.hpp"
 #include "afsmc/sim/estimator.hpp"
@@ -163,9 +164,9 @@ class SampledLoop {
     return recorded_;
   }
 
-  //! Whether the actuator spectra are kept (on by default; 6–8 % of a run's time, timing_core
-  //! BM_WelchSpectrum200s). Off, spectrum() has no segments. Before the first step only
-  //! (std::logic_error after).
+  //! Whether the actuator spectra and busiest windows are kept (on by default; 6–8 % of a run's
+  //! time, timing_core BM_WelchSpectrum200s). Off, spectrum() has no segments and
+  //! actuator_window() no samples. Before the first step only (std::logic_error after).
   void keep_spectra(bool on) {
     if (k_ != 0) throw std::logic_error("SampledLoop::keep_spectra: the run has started");
     spectra_on_ = on;
@@ -199,7 +200,10 @@ class SampledLoop {
     for (std::size_t c = 0; c < C; ++c) {
       const double u = plant_.actuator(c);
       metrics_[c].update(t, timing_.Ts, plant_.output(x_, c), r[c].value, u);
-      if (spectra_on_) spectra_[c].update(u);
+      if (spectra_on_) {
+        spectra_[c].update(u);
+        windows_[c].update(t, u, component(command, c));
+      }
     }
     if constexpr (SlidingAutopilot<A>)
       for (std::size_t c = 0; c < C; ++c)
@@ -281,6 +285,11 @@ class SampledLoop {
   //! The power spectral density of channel c's actual actuator over the run so far (Welch).
   [[nodiscard]] SpectrumResult spectrum(std::size_t c) const noexcept {
     return spectra_[c].result();
+  }
+  //! Channel c's actual actuator and command over the last control periods of the run so far,
+  //! at the control rate (sim::ActuatorWindow).
+  [[nodiscard]] ActuatorWindowResult actuator_window(std::size_t c) const noexcept {
+    return windows_[c].result();
   }
 
  private:
@@ -406,6 +415,7 @@ class SampledLoop {
   State x_;
   std::array<ChannelMetrics, C> metrics_;
   std::array<WelchSpectrum, C> spectra_;
+  std::array<ActuatorWindow, C> windows_{};
   typename P::Command initial_command_{};
   std::array<typename P::Command, kPending> pending_{};
   std::array<std::optional<SlidingDiagnostics>, C> sliding_;

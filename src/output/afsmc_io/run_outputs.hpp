@@ -34,10 +34,16 @@ namespace afsmc::io {
 //! The column of spectrum.csv that holds `channel`'s density, e.g. "psd_delta_s_deg2_per_hz".
 [[nodiscard]] std::string spectrum_column(const sim::ChannelSpec& channel);
 
+//! actuator_window.csv: per channel, its actuator over the run's last control periods
+//! (sim::Run::actuator_window): t_ACTUATOR [s], ACTUATOR (the actual) and ACTUATOR_cmd (the
+//! command computed at that sample), in the units of trajectory.csv. Empty (no file) when a
+//! channel's window has fewer than two samples (the spectra were not kept, or a one-sample run).
+[[nodiscard]] std::string actuator_window_csv(const sim::Run& run);
+
 //! A flown run's files in `dir` (created if needed) from the trajectory it kept in memory
-//! (sim::Run::trajectory): trajectory.csv, spectrum.csv, metrics.json, scenario.resolved.toml —
-//! the bytes RunWriter writes while a run flies. `dir` is meant to be a staging folder
-//! (OutputFolder). std::runtime_error naming a file it could not write.
+//! (sim::Run::trajectory): trajectory.csv, spectrum.csv, actuator_window.csv, metrics.json,
+//! scenario.resolved.toml — the bytes RunWriter writes while a run flies. `dir` is meant to be a
+//! staging folder (OutputFolder). std::runtime_error naming a file it could not write.
 void write_run_files(const std::filesystem::path& dir, const sim::Run& run, const Scenario& s);
 
 class CsvWriter;
@@ -65,7 +71,8 @@ class RunWriter {
   RunWriter& operator=(RunWriter&&) noexcept;
   ~RunWriter();
 
-  //! After the run: completes trajectory.csv, writes spectrum.csv (when there is one),
+  //! After the run: completes trajectory.csv, writes spectrum.csv and actuator_window.csv
+  //! (when there are),
   //! metrics.json (with `margins`, its "margins" section) and scenario.resolved.toml.
   //! std::runtime_error naming a file it could not write (e.g. the disk is full).
   void finish(const sim::Run& run, const Scenario& scenario, std::string_view margins = {});

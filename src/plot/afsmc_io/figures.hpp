@@ -37,7 +37,23 @@ struct FigureOptions {
   //! Each channel's reference in words, in the run's order, e.g. "10 m", "step 10 → 25 m at
   //! t = 20 s", "30°"; an empty or missing one is unsaid.
   std::vector<std::string> references;
-  double zoom_s = 5.0;  //!< length of the actuator figures' zoomed window [s]
+  //! The zoomed panel of an actuator figure, drawn from ../actuator_window.csv (its actuator
+  //! over the run's last control periods, at the control rate: sim::Run::actuator_window); an
+  //! actuator without one gets the whole-run panel only.
+  struct Zoom {
+    std::string actuator;       //!< e.g. "delta_s"
+    std::size_t periods = 0;    //!< the window's length [control periods]
+    double control_period = 0;  //!< Ts [s]
+    bool follows = false;       //!< the actuator is its command held (ideal, without delay)
+    bool moves = false;         //!< it moves in the window
+  };
+  std::vector<Zoom> zooms;
+  //! The zoom of `actuator`, none when it has none.
+  [[nodiscard]] const Zoom* zoom(std::string_view actuator) const noexcept {
+    for (const Zoom& z : zooms)
+      if (z.actuator == actuator) return &z;
+    return nullptr;
+  }
   //! The curves of the actuator spectrum figure, read from ../spectrum.csv: its column, the
   //! actuator's column and the title of the curve; none: no spectrum figure. With what the
   //! segments were, in words.
@@ -84,8 +100,8 @@ struct FigureOptions {
 //! datablocks, angles in degrees) and one script per figure the columns allow. Drawn by the
 //! plant's figure hook when it has one (plants/NAME/figures.cpp, e.g. the paper's figures);
 //! else per channel: its output and reference, each angle of the state with the value the
-//! surface asks of it, its actuator (the whole run above a zoomed window of options.zoom_s where
-//! it varies most; the ±limit lines; the command drawn only where it differs from the actual),
+//! surface asks of it, its actuator (the whole run above its zoom at the control rate, options.
+//! zooms; the ±limit lines; the command drawn only where it differs from the actual),
 //! the sliding variable s, Vₛ = ½s² with its band, κ̂ and B̂; then the actuator spectra (from
 //! ../spectrum.csv, when options.spectrum names curves). A curve whose columns are missing is
 //! left out; a figure with no curve left (or without the time column "t") is skipped; no figure
