@@ -55,7 +55,7 @@ class ActuatorWindow {
       stopped_ = true;
       return;
     }
-    const std::size_t i = static_cast<std::size_t>(n_ % capacity);
+    const auto i = static_cast<std::size_t>(n_ % capacity);
     t_[i] = t;
     actual_[i] = actual;
     command_[i] = command;
