@@ -20,6 +20,7 @@
 
 namespace afsmc::plants::remus100 {
 
+using io::band_curve;
 using io::col;
 using io::common_script;
 using io::deg_of;
@@ -107,10 +108,13 @@ SeriesPlan plan_series(const std::vector<std::string>& columns, const FigureOpti
                     : "reference ψ_d [°]"});
   plan.add_group(std::move(tracking));
   plan.add_group(io::actuator_series(columns, remus_fins()));
-  if (has("x") && has("y") && has("z"))
-    plan.add_group({{"path_x", "(column(\"x\"))", "north x [m]"},
-                    {"path_y", "(column(\"y\"))", "east y [m]"},
-                    {"path_z", "(column(\"z\"))", "depth z [m]"}});
+  if (has("x") && has("y") && has("z")) {
+    std::vector<Series> path{{"path_x", "(column(\"x\"))", "north x [m]"},
+                             {"path_y", "(column(\"y\"))", "east y [m]"},
+                             {"path_z", "(column(\"z\"))", "depth z [m]"}};
+    if (has("z_ref")) path.push_back({"path_z_ref", "(column(\"z_ref\"))", "reference z_d [m]"});
+    plan.add_group(std::move(path));
+  }
   std::vector<Series> current;
   if (has("current_n") && has("current_e") && has("current_d"))
     current.push_back(
@@ -159,6 +163,31 @@ std::string equal_scale_ranges(std::string_view data, std::string_view using_xy)
       data, using_xy, gp::kWidth, gp::kLeft, gp::kRight, gp::kHeight, gp::kBottom, gp::kTop);
 }
 
+//! The y range of a depth panel: depth downwards, from the surface (or the shallowest depth
+//! above it, a broach shown) to 5 % below the deepest of z and z_d; `indent` prefixes each line.
+std::string depth_range(const SeriesPlan& plan, std::string_view indent) {
+  std::string s;
+  bool first = true;
+  for (const char* key : {"z", "z_ref"}) {
+    if (!plan.has(key)) continue;
+    s += fmt::format("{0}stats {1} using {2} nooutput\n", indent, plan.block_of(key),
+                     plan.column(key));
+    s += first ? fmt::format("{0}afsmc_deep = STATS_max\n{0}afsmc_top = STATS_min\n", indent)
+               : fmt::format(
+                     "{0}afsmc_deep = STATS_max > afsmc_deep ? STATS_max : afsmc_deep\n"
+                     "{0}afsmc_top = STATS_min < afsmc_top ? STATS_min : afsmc_top\n",
+                     indent);
+    first = false;
+  }
+  if (first) return fmt::format("{}set yrange [*:*] reverse\n", indent);
+  // [deep:shallow]: gnuplot ignores `reverse` on an explicit range.
+  return s + fmt::format(
+                 "{0}afsmc_top = afsmc_top < 0 ? afsmc_top : 0\n"
+                 "{0}afsmc_deep = afsmc_deep > afsmc_top ? afsmc_deep : afsmc_top + 1\n"
+                 "{0}set yrange [afsmc_deep + 0.05*(afsmc_deep - afsmc_top):afsmc_top]\n",
+                 indent);
+}
+
 std::optional<FigureScript> plan_view_figure(const SeriesPlan& plan, const FigureOptions& o) {
   if (!plan.has("path_x")) return std::nullopt;
   const std::string data = plan.block_of("path_x");
@@ -189,12 +218,20 @@ std::optional<FigureScript> path_3d_figure(const SeriesPlan& plan, const FigureO
       "set xlabel 'north x [m]' rotate parallel offset 0, -0.5\n"
       "set ylabel 'east y [m]' rotate parallel offset 0, -0.5\n"
       "set zlabel 'depth z [m]' rotate parallel\n"
-      "# Tight ranges; depth grows downwards; the ground track (grey) on the floor of the box.\n"
+      "# Tight ranges; depth grows downwards from the surface (or the path's shallowest point\n"
+      "# above it) to a floor below the path and the reference depth, a whole number of tics;\n"
+      "# the ground track (grey) on the floor of the box.\n"
+      "# (Every stats before the ranges are set: a one-column stats honours the xrange.)\n"
+      "stats {1} using {4} nooutput\n"
+      "afsmc_z_top = STATS_min < 0 ? STATS_min : 0\n"
+      "afsmc_z_deep = STATS_max\n"
+      "{5}"
       "stats {1} using {2}:{3} nooutput\n"
       "set xrange [STATS_min_x:STATS_max_x]\nset yrange [STATS_min_y:STATS_max_y]\n"
-      "stats {1} using {4} nooutput\n"
-      "afsmc_z_floor = STATS_max + 0.02*(STATS_max - STATS_min) + 1e-6\n"
-      "afsmc_z_top = STATS_min\n"
+      "afsmc_z_tic = afsmc_z_deep - afsmc_z_top > 20 ? 5 : (afsmc_z_deep - afsmc_z_top > 5 ? 2 : "
+      "1)\n"
+      "afsmc_z_floor = afsmc_z_tic*ceil(1.05*afsmc_z_deep/afsmc_z_tic + 1e-9)\n"
+      "set ztics afsmc_z_tic\n"
       "# [deep:shallow]: gnuplot ignores `reverse` on an explicit range\n"
       "set zrange [afsmc_z_floor:afsmc_z_top]\n"
       "set xyplane at afsmc_z_floor\n"
@@ -203,16 +240,25 @@ std::optional<FigureScript> path_3d_figure(const SeriesPlan& plan, const FigureO
       "set key at screen 0.97, screen 0.86 right top vertical samplen 3\n"
       "set title offset 0, -1.5\n"
       "set lmargin 0\nset rmargin 0\nset tmargin 0\nset bmargin 0\n",
-      gp::quote(heading_text(o, "path in the earth frame (north, east, depth)")), data, cx, cy, cz);
+      gp::quote(heading_text(o, "path in the earth frame (north, east, depth)")), data, cx, cy, cz,
+      plan.has("path_z_ref")
+          ? fmt::format("stats {} using {} nooutput\n"
+                        "afsmc_z_deep = STATS_max > afsmc_z_deep ? STATS_max : afsmc_z_deep\n",
+                        data, plan.column("path_z_ref"))
+          : std::string());
   const std::string xyz = fmt::format("{}:{}:{}", cx, cy, cz);
-  s += gp::single_output(
-      "trajectory_3d",
-      plot_command({element(fmt::format("{} using {}:{}:(afsmc_z_floor)", data, cx, cy),
-                            "with lines lw 1.5 lc rgb '#b0b0b0'", "ground track"),
-                    element(fmt::format("{} using {}", data, xyz), "with lines ls 1", "path"),
-                    element(fmt::format("{} every ::0::0 using {}", data, xyz),
-                            "with points pt 7 ps 1.6 lc rgb '#2ca02c'", "start")},
-                   "splot"));
+  std::vector<std::string> curves{
+      element(fmt::format("{} using {}:{}:(afsmc_z_floor)", data, cx, cy),
+              "with lines lw 1.5 lc rgb '#b0b0b0'", "ground track")};
+  // The reference depth under the path, at its north and east: drawn before the path.
+  if (plan.has("path_z_ref"))
+    curves.push_back(
+        element(fmt::format("{} using {}:{}:{}", data, cx, cy, plan.column("path_z_ref")),
+                kReference, "reference depth z_d"));
+  curves.push_back(element(fmt::format("{} using {}", data, xyz), "with lines ls 1", "path"));
+  curves.push_back(element(fmt::format("{} every ::0::0 using {}", data, xyz),
+                           "with points pt 7 ps 1.6 lc rgb '#2ca02c'", "start"));
+  s += gp::single_output("trajectory_3d", plot_command(curves, "splot"));
   return FigureScript{"trajectory_3d", std::move(s)};
 }
 //! summary: six panels of the run, 2×3.
@@ -225,11 +271,11 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
   };
   std::vector<Panel> candidates{
       {"depth z [m]" + reference_suffix(reference_of(o, 0)),
-       "set yrange [*:*] reverse\n",
-       {{"z", kMeasured, "z"}, {"z_ref", kReference, "z_d"}}},
+       depth_range(plan, "  "),
+       {{"z_ref", kReference, "z_d"}, {"z", kMeasured, "z"}}},
       {"heading ψ [°]" + reference_suffix(reference_of(o, 1)),
        "",
-       {{"psi", kMeasured, "ψ"}, {"psi_ref", kReference, "ψ_d"}}},
+       {{"psi_ref", kReference, "ψ_d"}, {"psi", kMeasured, "ψ"}}},
       {"stern planes δ_s [°]", "", {{"delta_s", "with lines ls 1 lw 1", "δ_s"}}, true},
       {"rudders δ_r [°]", "", {{"delta_r", "with lines ls 1 lw 1", "δ_r"}}, true},
       {"sliding variables s [rad/s]",
@@ -254,8 +300,8 @@ std::optional<FigureScript> summary_figure(const SeriesPlan& plan, const FigureO
     // undo the panel's place); its place is set below, at screen fractions.
     std::string text = fmt::format(
         "  set yrange [*:*] noreverse\n  unset xzeroaxis\n  set title offset 0, 0\n"
-        "  set key top right horizontal samplen 2 spacing 1 width 0 opaque box lc rgb "
-        "'#bbbbbb' font ',10'\n"
+        "  set key at graph 0.98, graph 0.96 top right horizontal samplen 2 spacing 1 width 0 "
+        "opaque box lc rgb '#bbbbbb' font ',10'\n"
         "  set title {} font ',12'\n"
         "  set xlabel 'time t [s]' font ',10'\n  set tics font ',10'\n"
         "  set autoscale xfix\n  set offsets 0, 0, graph 0.08, graph 0.08\n  {}",
@@ -306,12 +352,12 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
   figures.push_back(
       time_figure(plan, "depth", "depth and its reference (paper Figs. 3, 7)",
                   heading_text(o, "depth z" + reference_suffix(reference_of(o, 0))),
-                  "depth z [m] (positive down)", "set yrange [*:*] reverse\n",
-                  {{"z", kMeasured, "depth z"}, {"z_ref", kReference, "reference z_d"}}));
+                  "depth z [m] (positive down)", depth_range(plan, ""),
+                  {{"z_ref", kReference, "reference z_d"}, {"z", kMeasured, "depth z"}}));
   figures.push_back(time_figure(
       plan, "heading", "heading and its reference (paper Figs. 4, 8), unwrapped at ±180°",
       heading_text(o, "heading ψ" + reference_suffix(reference_of(o, 1))), "heading ψ [°]", "",
-      {{"psi", kMeasured, "heading ψ"}, {"psi_ref", kReference, "reference ψ_d"}}));
+      {{"psi_ref", kReference, "reference ψ_d"}, {"psi", kMeasured, "heading ψ"}}));
   for (const Fin& f : remus_fins())
     figures.push_back(fin_figure(plan, f, o));
   figures.push_back(plan_view_figure(plan, o));
@@ -332,30 +378,29 @@ std::vector<io::FigureScript> Remus100Plant::run_figures(const std::vector<std::
                                  {law_of(o, 1).sliding, kLine, "yaw (heading), Eq. (86)"}}));
   {
     // Vₛ = ½s² on a log scale, with ½Φ² of each channel's band: where the run slides.
-    std::string bands = "set logscale y\nset format y '10^{%T}'\n";
-    const bool same = band(o, 0) == band(o, 1);
-    std::string band_text;
-    for (const auto& [band, colour] : {std::pair{band(o, 0), 1}, std::pair{band(o, 1), 2}}) {
-      if (!(std::isfinite(band) && band > 0.0) || (same && colour == 2)) continue;
-      bands += fmt::format(
-          "set arrow from graph 0, first {0} to graph 1, first {0} nohead lc rgb '{1}' dt (6, 4) "
-          "lw 1.5\n",
-          gp::number(0.5 * band * band),
-          same          ? "#333333"
-          : colour == 1 ? "#1f77b4"
-                        : "#ff7f0e");
-      band_text += fmt::format("{}Φ = {}", band_text.empty() ? "" : ", ", gp::number(band));
+    const auto source = [&](std::size_t c) {
+      return c < o.channels.size() ? std::string_view(o.channels[c].band_source)
+                                   : std::string_view();
+    };
+    const bool same = band(o, 0) == band(o, 1) && source(0) == source(1);
+    std::vector<std::string> bands;
+    for (const std::size_t c : {0U, 1U}) {
+      const double phi = band(o, c);
+      if (!(std::isfinite(phi) && phi > 0.0) || (same && c == 1)) continue;
+      bands.push_back(band_curve(phi, source(c),
+                                 same     ? "#333333"
+                                 : c == 0 ? "#1f77b4"
+                                          : "#ff7f0e",
+                                 same ? "" : (c == 0 ? "pitch" : "yaw")));
     }
     figures.push_back(time_figure(
         plan, "lyapunov",
         "Vₛ = ½s², the measurable part of the Lyapunov function Eq. (57); dashed: ½Φ² of the "
         "band",
-        heading_text(o, band_text.empty()
-                            ? std::string("Lyapunov Vₛ = ½s²")
-                            : "Lyapunov Vₛ = ½s² (dashed: ½Φ² of the band, " + band_text + ")"),
-        "Vₛ = ½s² [rad²/s²] (log scale)", bands,
+        heading_text(o, "Lyapunov Vₛ = ½s²"), "Vₛ = ½s² [rad²/s²] (log scale)", io::kLyapunovAxis,
         {{law_of(o, 0).lyapunov, kLine, "pitch (depth)"},
-         {law_of(o, 1).lyapunov, kLine, "yaw (heading)"}}));
+         {law_of(o, 1).lyapunov, kLine, "yaw (heading)"}},
+        bands));
   }
   figures.push_back(time_figure(plan, "adaptive_gains", "adapted switching gains κ̂, Eq. (56)",
                                 heading_text(o, "adapted switching gains κ̂"),

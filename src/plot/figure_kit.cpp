@@ -129,16 +129,30 @@ std::string reference_suffix(std::string_view reference) {
 std::optional<FigureScript> time_figure(const SeriesPlan& plan, std::string_view name,
                                         std::string_view caption, std::string_view title,
                                         std::string_view ylabel, std::string_view settings,
-                                        const std::vector<TimeCurve>& curves) {
+                                        const std::vector<TimeCurve>& curves,
+                                        const std::vector<std::string>& extra) {
   std::vector<std::string> elements;
   for (const TimeCurve& c : curves)
     if (plan.has(c.key)) elements.push_back(element(plan.vs_time(c.key), c.style, c.title));
   if (elements.empty()) return std::nullopt;
+  elements.insert(elements.end(), extra.begin(), extra.end());
   std::string s = figure_header(name, caption);
   s += fmt::format("set title {} noenhanced\nset ylabel {}\n{}{}", gp::quote(title),
                    gp::quote(ylabel), kTimeAxis, settings);
   s += gp::single_output(name, plot_command(elements));
   return FigureScript{std::string(name), std::move(s)};
+}
+
+std::string band_curve(double band, std::string_view source, std::string_view colour,
+                       std::string_view channel) {
+  const std::string what = source == "boundary_layer" ? "the boundary layer"
+                           : source == "dead_zone"    ? "the dead zone"
+                                                      : "the diagnostics' band (the law has none)";
+  return element(gp::number(0.5 * band * band),
+                 fmt::format("with lines lc rgb '{}' dt (12, 6) lw 1.5", colour),
+                 fmt::format("½Φ²{}, Φ = {} of {}",
+                             channel.empty() ? std::string() : " " + std::string(channel),
+                             gp::number(band), what));
 }
 
 //! The limit lines of a fin panel (nothing when there is no limit): `limit` its gnuplot variable.

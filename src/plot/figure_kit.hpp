@@ -110,10 +110,24 @@ struct TimeCurve {
   std::string title;
 };
 
-//! A figure of curves against time (none when the plan has none of its curves).
+//! The y axis of a Lyapunov figure: log scale, headroom above the data for its legend (inside,
+//! top right, boxed: the band curves make it too wide for the row above the plot).
+inline constexpr const char* kLyapunovAxis =
+    "set logscale y\nset format y '10^{%T}'\nset offsets 0, 0, graph 0.3, graph 0.02\n"
+    "set key inside top right vertical maxrows auto maxcols 1 opaque box lc rgb '#bbbbbb' "
+    "samplen 3\n";
+
+//! A figure of curves against time (none when the plan has none of its curves), then the
+//! `extra` elements (e.g. band_curve's).
 [[nodiscard]] std::optional<FigureScript> time_figure(
     const SeriesPlan& plan, std::string_view name, std::string_view caption, std::string_view title,
-    std::string_view ylabel, std::string_view settings, const std::vector<TimeCurve>& curves);
+    std::string_view ylabel, std::string_view settings, const std::vector<TimeCurve>& curves,
+    const std::vector<std::string>& extra = {});
+//! The level ½Φ² of a sliding band Φ as a dashed line of colour `colour`, in the legend with what
+//! Φ is (`source`: "boundary_layer", "dead_zone", or "default", the diagnostics' own band of a
+//! law without either) and, when not empty, its channel's name.
+[[nodiscard]] std::string band_curve(double band, std::string_view source, std::string_view colour,
+                                     std::string_view channel);
 //! The limit lines of an actuator panel: `limit` its gnuplot variable.
 [[nodiscard]] std::string limit_elements(bool titled, std::string_view limit = "afsmc_fin_limit",
                                          std::string_view unit = "°");

@@ -152,20 +152,14 @@ std::vector<std::optional<FigureScript>> channel_figures(const SeriesPlan& plan,
                                   heading_text(o, "sliding variable s, Eq. (31)"),
                                   fmt::format("sliding variable s [{}]", ch.s_unit),
                                   "set xzeroaxis lt -1 lw 0.5\n", {{ch.law.sliding, kLine, "s"}}));
-    std::string bands = "set logscale y\nset format y '10^{%T}'\n";
-    std::string band_text;
-    if (std::isfinite(ch.band) && ch.band > 0.0) {
-      bands += fmt::format(
-          "set arrow from graph 0, first {0} to graph 1, first {0} nohead lc rgb '#333333' dt "
-          "(6, 4) lw 1.5\n",
-          gp::number(0.5 * ch.band * ch.band));
-      band_text = fmt::format(" (dashed: ½Φ² of the band, Φ = {})", gp::number(ch.band));
-    }
+    std::vector<std::string> bands;
+    if (std::isfinite(ch.band) && ch.band > 0.0)
+      bands.push_back(band_curve(ch.band, ch.band_source, "#333333", ""));
     figures.push_back(time_figure(plan, "lyapunov",
                                   "Vₛ = ½s², the measurable part of the Lyapunov function Eq. (57)",
-                                  heading_text(o, "Lyapunov Vₛ = ½s²" + band_text),
-                                  fmt::format("Vₛ = ½s² [({})²] (log scale)", ch.s_unit), bands,
-                                  {{ch.law.lyapunov, kLine, "Vₛ"}}));
+                                  heading_text(o, "Lyapunov Vₛ = ½s²"),
+                                  fmt::format("Vₛ = ½s² [({})²] (log scale)", ch.s_unit),
+                                  io::kLyapunovAxis, {{ch.law.lyapunov, kLine, "Vₛ"}}, bands));
     const std::string u_unit = c < fins.size() ? fins[c].unit : "";
     figures.push_back(time_figure(plan, "adaptive_gains", "the adapted switching gain κ̂, Eq. (56)",
                                   heading_text(o, "adapted switching gain κ̂"),
@@ -250,6 +244,7 @@ FigureOptions figure_options(const Scenario& scenario, const sim::Run& run) {
     ch.law = run.law(c);
     if (run.sliding(c)) {
       ch.band = run.sliding_spec(c).band;
+      ch.band_source = run.sliding_spec(c).band_source;
       ch.s_unit = run.sliding_spec(c).unit;
     }
     o.channels.push_back(std::move(ch));

@@ -724,6 +724,60 @@ TEST(WriteRunFigures, SeriesAreUnwrappedMaskedAndZoomedOnTheLastControlPeriods) 
   fs::remove_all(dir);
 }
 
+TEST(WriteRunFigures, DepthFromTheSurfaceTheReferenceUnderTheVehicleAndTheBandsInTheLegend) {
+  FigureOptions o = options();
+  o.channels[0].band = 0.1346;
+  o.channels[0].band_source = "boundary_layer";
+  o.channels[1].band = 0.05;
+  o.channels[1].band_source = "default";
+  const fs::path dir = make_run_dir("depth_range", all_columns());
+  const FigureReport report = write_run_figures(dir, all_columns(), o);
+  ASSERT_TRUE(report.failed.empty()) << report.message;
+  // The reference is drawn first, the vehicle's line over it.
+  for (const char* name : {"depth", "heading", "summary"}) {
+    const std::string s = slurp(dir / "figures" / (std::string(name) + ".gp"));
+    const std::size_t ref = s.find(name == std::string("heading") ? "ψ_d'" : "z_d'");
+    const std::size_t own = s.find(name == std::string("heading") ? "'heading ψ'" : "'depth z'");
+    if (name != std::string("summary")) {
+      ASSERT_NE(own, std::string::npos) << name;
+      EXPECT_LT(ref, own) << name;
+    }
+  }
+  // Depth grows downwards from the surface to below the deepest of z and z_d (10 m); the 3-D
+  // path's floor too, with the reference depth drawn.
+  const std::string out = gnuplot_output(dir / "figures",
+                                         "load 'depth.gp'\nset print '-'\n"
+                                         "print 'depth ', GPVAL_Y_MIN, ' ', GPVAL_Y_MAX\n"
+                                         "load 'trajectory_3d.gp'\n"
+                                         "print 'path ', GPVAL_Z_MIN, ' ', GPVAL_Z_MAX\n");
+  std::istringstream in(out);
+  std::map<std::string, std::pair<double, double>> got;
+  for (std::string key; in >> key;)
+    in >> got[key].first >> got[key].second;
+  double deepest = 10.0;  // z_d
+  for (int k = 0; k < 300; ++k)
+    deepest = std::max(deepest, synthetic("z", 0.5 * k));
+  EXPECT_NEAR(got["depth"].second, 0.0, 1e-9) << out << " (the surface at the top)";
+  EXPECT_NEAR(got["depth"].first, deepest * 1.05, 1e-3) << out;  // the datablock's digits
+  EXPECT_NEAR(got["path"].second, 0.0, 1e-9) << out;
+  EXPECT_GE(got["path"].first, 1.05 * deepest) << out << " (the floor below the path and z_d)";
+  EXPECT_TRUE(contains(slurp(dir / "figures" / "trajectory_3d.gp"), "reference depth z_d"));
+  // A short run, whose depths lie outside its north range (a one-column stats honours the
+  // xrange in force): the 3-D path is still drawn.
+  const fs::path short_dir = make_run_dir("depth_range_short", all_columns(), 11);
+  const FigureReport short_report = write_run_figures(short_dir, all_columns(), o);
+  EXPECT_TRUE(short_report.failed.empty()) << short_report.message;
+  fs::remove_all(short_dir);
+  // The bands are in the legend, with what Φ is.
+  std::vector<std::string> columns = all_columns();
+  columns.insert(columns.end(), {"v_pitch", "v_yaw"});
+  const std::string lyapunov = text_of(figure_scripts(columns, o), "lyapunov");
+  EXPECT_TRUE(contains(lyapunov, "½Φ² pitch, Φ = 0.1346 of the boundary layer")) << lyapunov;
+  EXPECT_TRUE(contains(lyapunov, "½Φ² yaw, Φ = 0.05 of the diagnostics'' band (the law has none)"));
+  EXPECT_FALSE(contains(lyapunov, "set arrow")) << "no band outside the legend";
+  fs::remove_all(dir);
+}
+
 TEST(WriteRunFigures, FigureWhoseColumnsAreMissingIsSkipped) {
   const auto columns = without(all_columns(), {"s_pitch", "s_yaw", "b_yaw_*"});
   const fs::path dir = make_run_dir("missing", columns);

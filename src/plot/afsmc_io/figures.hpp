@@ -72,7 +72,8 @@ struct FigureOptions {
     std::string reference;  //!< in words, e.g. "0.3 m"
     sim::LawSummary law;    //!< its law and the law's columns by role (sim::Run::law)
     double band = std::numeric_limits<double>::quiet_NaN();  //!< Φ of its sliding diagnostics
-    std::string s_unit;                                      //!< unit of s, e.g. "rad/s"
+    std::string band_source;  //!< what Φ is: "boundary_layer", "dead_zone", "default"
+    std::string s_unit;       //!< unit of s, e.g. "rad/s"
   };
   std::vector<Channel> channels;
   //! The words of the plant's columns (sim::Run::column_info); the plant's figure hook names
