@@ -14,6 +14,7 @@
 #include "afsmc/reference/reference_signal.hpp"
 #include "afsmc_io/campaign_outputs.hpp"
 #include "afsmc_io/metric_fields.hpp"
+#include "afsmc_io/scenario_file.hpp"
 #include "figure_kit.hpp"
 #include "gnuplot_script.hpp"
 
@@ -324,18 +325,19 @@ std::string scatter_script(std::string_view name, const Campaign& campaign,
       "spacing 0.07, {}\n  set xlabel {} noenhanced font ',10'\n  set tics font ',9'\n"
       "  unset key\n",
       rows, cols,
-      gp::quote(fmt::format("{}: the metrics against the drawn {}; {} runs, green passed, red "
-                            "{} not passed",
-                            campaign.name(), key.key, plotted, failed)),
+      gp::quote(fmt::format("{}: the metrics against the drawn {}; {} runs, blue dots passed, "
+                            "orange crosses {} not passed",
+                            campaign.name(), key_words(campaign.base().plant, key.key).words,
+                            plotted, failed)),
       number(76.5 / height), number(1.0 - 102.0 / height), number(110.5 / height),
-      gp::quote(key.key));
+      gp::quote(axis_label(campaign.base().plant, key.key)));
   for (std::size_t k = 0; k < shown_metrics.size(); ++k) {
     const CampaignMetric& metric = campaign.metrics()[shown_metrics[k]];
     const Shown label = shown(campaign, metric);
     const bool final = metric.base == "final_error" || metric.base == "final_state";
     body += fmt::format(
         "  set ylabel {} font ',10'\n  plot $pass using 1:{} with points pt 7 ps 0.4 lc rgb "
-        "'#1a9850' title 'passed', $fail using 1:{} with points pt 7 ps 0.4 lc rgb '#d73027' "
+        "'#2166ac' title 'passed', $fail using 1:{} with points pt 2 ps 0.6 lc rgb '#e66101' "
         "title 'not passed'\n",
         gp::quote(
             final ? fmt::format("{} [{}]", label.label, label.unit)

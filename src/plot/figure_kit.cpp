@@ -9,6 +9,7 @@
 
 #include "afsmc/math/angle.hpp"
 #include "afsmc_io/metric_fields.hpp"
+#include "afsmc_io/scenario_file.hpp"
 #include "gnuplot_script.hpp"
 
 namespace afsmc::io {
@@ -29,6 +30,12 @@ std::string SeriesPlan::vs_time(const std::string& key) const {
 
 std::string SeriesPlan::block_of(const std::string& key) const {
   return fmt::format("$series{}", at(key).block);
+}
+
+std::string axis_label(PlantId plant, std::string_view key) {
+  const KeyWords w = key_words(plant, key);
+  return w.unit.empty() || w.unit == "1" ? w.words
+                                         : fmt::format("{} [{}]", w.words, printed_unit(w.unit));
 }
 
 std::string printed_unit(std::string_view unit) {

@@ -59,6 +59,9 @@ class SeriesPlan {
 [[nodiscard]] sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column);
 //! A unit as a figure prints it: "deg" as "°" ("deg·s" as "°·s").
 [[nodiscard]] std::string printed_unit(std::string_view unit);
+//! A scenario key of `plant` as an axis label: its words and its unit as printed (key_words),
+//! e.g. "current mean [m/s]", "vehicle fin coefficient factor" (a ratio: no unit).
+[[nodiscard]] std::string axis_label(PlantId plant, std::string_view key);
 
 //! column("NAME"), and the same in degrees: (deg(column("NAME"))).
 [[nodiscard]] std::string col(std::string_view name);

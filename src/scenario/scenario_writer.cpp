@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -386,6 +387,28 @@ std::string wrapped(std::string_view text, std::size_t indent, std::size_t width
 }
 
 }  // namespace
+
+KeyWords key_words(PlantId plant, std::string_view key) {
+  KeyWords w;
+  for (const Section& section : key_sections(plant))
+    for (const KeyRow& r : section.rows)
+      if ((section.path.empty() ? r.key : section.path + "." + r.key) == key) w.unit = r.unit;
+  // The unit a key's name spells at its end (mean_mps, time_constant_s, r_deg_s_sqrt_s).
+  static constexpr std::array<std::string_view, 9> kUnitWords{"mps", "deg", "rad",  "s", "m",
+                                                              "hz",  "per", "sqrt", "n"};
+  std::vector<std::string> words;
+  for (const std::string& part : split(std::string(key), '.'))
+    for (const std::string& word : split(part, '_'))
+      if (!word.empty()) words.push_back(word);
+  const std::size_t table_words = static_cast<std::size_t>(
+      std::count(key.begin(), key.end(), '.'));  // at least one word per table
+  while (words.size() > table_words + 1 &&
+         std::find(kUnitWords.begin(), kUnitWords.end(), words.back()) != kUnitWords.end())
+    words.pop_back();
+  for (const std::string& word : words)
+    w.words += (w.words.empty() ? "" : " ") + word;
+  return w;
+}
 
 std::vector<std::string> schema_tables(PlantId plant) {
   std::vector<std::string> tables;

@@ -131,4 +131,14 @@ struct ReadScenario {
 [[nodiscard]] std::vector<std::string> schema_tables(PlantId plant);
 [[nodiscard]] std::string schema_toml(PlantId plant = PlantId{});
 
+//! A scenario key in words, for an axis: its path's words without the unit its name spells, and
+//! its unit as the schema declares it ("1": a ratio). current.mean_mps → {"current mean", "m/s"};
+//! vehicle.fin_coefficient_factor → {"vehicle fin coefficient factor", "1"}. A key that is not
+//! one of `plant`'s: its path's words and no unit.
+struct KeyWords {
+  std::string words;
+  std::string unit;
+};
+[[nodiscard]] KeyWords key_words(PlantId plant, std::string_view key);
+
 }  // namespace afsmc::io
