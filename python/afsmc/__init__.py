@@ -494,6 +494,29 @@ class CampaignResult:
 
         return pandas.DataFrame(self.columns)
 
+    def _repr_html_(self) -> str:
+        """The outcomes and each metric's statistics over the finished runs, for a notebook."""
+        summary = self.summary
+        o = summary.get("outcomes", {})
+        head = (f"<p><b>{html.escape(str(summary.get('scenario', '')))}</b>: {self.completed} of "
+                f"{self.runs} runs{' (interrupted)' if self.interrupted else ''}; "
+                f"{o.get('finished', 0)} finished, {o.get('diverged', 0)} diverged, "
+                f"{o.get('bad_input', 0)} bad input; acceptance passed by "
+                f"<b>{o.get('acceptance_passed', 0)}</b> (pass rate {self.pass_rate:.3f})</p>")
+        rows = ["<tr><th>metric</th><th>unit</th><th>mean [95 % interval]</th><th>p5</th>"
+                "<th>median</th><th>p95</th><th>worst (run)</th></tr>"]
+        for name, m in summary.get("metrics", {}).items():
+            if not isinstance(m, dict) or not m.get("count"):
+                continue
+            lo, hi = m.get("mean_ci95", [math.nan, math.nan])
+            cells = [html.escape(name), html.escape(str(m.get("unit", ""))),
+                     f"{m['mean']:.4g} [{lo:.4g}, {hi:.4g}]", f"{m['p5']:.4g}",
+                     f"{m['p50']:.4g}", f"{m['p95']:.4g}",
+                     f"{m.get('worst', math.nan):.4g} ({m.get('worst_run', '')})"]
+            rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+        return head + f"<p>Over the {html.escape(str(summary.get('metrics_over', '')))}:</p>" \
+            f"<table>{''.join(rows)}</table>"
+
     def __repr__(self) -> str:
         return (f"afsmc.CampaignResult({self.completed} of {self.runs} runs"
                 f"{', interrupted' if self.interrupted else ''}, pass rate {self.pass_rate:.3f})")
@@ -614,6 +637,28 @@ class Comparison:
         import pandas  # noqa: PLC0415 - optional dependency
 
         return pandas.DataFrame(self.table()).set_index("controller")
+
+    def _repr_html_(self) -> str:
+        """One row per controller: its verdict, and per channel whether it held, its largest
+        error once settled, IAE and actuator variation (the units as metrics.json states them)."""
+        head = ["<th>controller</th><th>status</th><th>passed</th>"]
+        for c in self.channels:
+            head.append(f"<th>{html.escape(c)}: held</th><th>max error once settled</th>"
+                        f"<th>IAE</th><th>actuator variation</th>")
+        rows = ["<tr>" + "".join(head) + "</tr>"]
+        for spec, r in self.results.items():
+            cells = [html.escape(spec), html.escape(r.status),
+                     "yes" if r.passed else "<b>no</b>"]
+            acceptance = r.metrics.get("acceptance", {})
+            for c in self.channels:
+                a = acceptance.get(c, {}) if isinstance(acceptance.get(c), dict) else {}
+                unit = html.escape(str(a.get("unit", "")))
+                m = r.metrics.get(c, {})
+                cells += ["yes" if a.get("passed") else "<b>no</b>",
+                          f"{a.get('max_settled_error', math.nan):.4g} {unit}",
+                          _metric_cell(m, "iae_"), _metric_cell(m, "actuator_variation_")]
+            rows.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+        return f"<table>{''.join(rows)}</table>"
 
     def __repr__(self) -> str:
         return f"afsmc.Comparison({', '.join(f'{k}: {r.status}' for k, r in self.results.items())})"

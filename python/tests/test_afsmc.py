@@ -209,6 +209,10 @@ def test_a_scenario_from_text_flies_a_campaign():
     s = afsmc.Scenario.from_toml((SOURCE / "scenarios" / "tora.toml").read_text())
     c = afsmc.campaign(s, runs=4, vary={"tora.xi0_nd": "uniform(0.5, 1)"}, threads=2)
     assert c.completed == 4 and c.pass_rate == 1.0
+    page = c._repr_html_()
+    assert "4 of 4 runs" in page and "pass rate 1.000" in page
+    assert "<td>platform_iae_nd_s</td><td>nd·s</td>" in page, page
+    assert page.count("<tr>") == 1 + len(c.summary["metrics"])
 
 
 def test_ctrl_c_stops_a_campaign_and_keeps_its_finished_runs(tmp_path):
@@ -280,6 +284,9 @@ def test_compare_flies_each_controller_as_the_cli_compare(tmp_path):
         assert c.results[spec].scenario["cart.controller"] == spec
     rows = {r["controller"]: r for r in c.table()}
     assert rows["smc"]["cart_iae_m_s"] == c.results["smc"].metrics["cart"]["iae_m_s"]
+    page = c._repr_html_()
+    assert page.count("<tr>") == 3 and "<td>afsmc</td>" in page and "<td>smc</td>" in page
+    assert "cart: held" in page and "(m·s)" in page
     with pytest.raises(ValueError, match="names 2 controllers for 1 channels"):
         afsmc.compare(scenario, ["afsmc/smc"])
     with pytest.raises(afsmc.ScenarioError, match="--controllers: .bogus. for the cart channel"):
