@@ -182,7 +182,7 @@ std::string histogram_script(std::string_view name, std::string_view channel,
       "set title offset 0, 0\n"
       "set style fill solid 0.85 border lc rgb '#1f4e79'\n"
       "set grid noxtics ytics\nset ylabel 'runs' font ',11'\nset tics font ',10'\n"
-      "set format x '%.3g'\nset xtics nomirror out\nset ytics nomirror out\n",
+      "set format x '%.4g'\nset xtics nomirror out\nset ytics nomirror out\n",
       name, channel, finished, data);
   std::string heading =
       fmt::format("{}: {} metrics over {} finished runs", title, channel, finished);

@@ -18,8 +18,9 @@ namespace afsmc::io {
 
 namespace {
 
-//! fin_spectra: one panel per channel, each controller's actuator density in it (log–log), from
-//! the runs' spectrum.csv; none unless every run has one.
+//! fin_spectra (actuators that are angles: fins) or actuator_spectra: one panel per channel, each
+//! controller's actuator density in it (log–log), from the runs' spectrum.csv; none unless every
+//! run has one.
 std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures_dir,
                                             const std::string& scenario,
                                             const std::vector<ComparisonEntry>& entries) {
@@ -30,14 +31,21 @@ std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures
       return std::nullopt;
   const std::vector<sim::ChannelSpec>& channels = entries.front().channels;
   if (channels.empty()) return std::nullopt;
-  std::string s =
-      "# afsmc comparison overlay 'fin_spectra': each controller's actuator power spectral\n"
+  // Fins (control surfaces: actuators that are angles) or actuators in general.
+  const std::string name =
+      std::all_of(channels.begin(), channels.end(),
+                  [](const sim::ChannelSpec& c) { return c.actuator_unit == "rad"; })
+          ? "fin_spectra"
+          : "actuator_spectra";
+  std::string s = fmt::format(
+      "# afsmc comparison overlay '{0}': each controller's actuator power spectral\n"
       "# density (Welch, from its spectrum.csv), one panel per channel. Run from this\n"
-      "# directory: gnuplot fin_spectra.gp; gnuplot figures.gp draws all.\n"
-      "reset\nload 'common.gp'\n"
-      "set datafile separator ','\nset datafile columnheaders\n"
-      "set logscale xy\nset format y '10^{%T}'\nset autoscale xfix\n"
-      "set grid xtics ytics lc rgb '#dddddd'\n";
+      "# directory: gnuplot {0}.gp; gnuplot figures.gp draws all.\n",
+      name);
+  s += "reset\nload 'common.gp'\n"
+       "set datafile separator ','\nset datafile columnheaders\n"
+       "set logscale xy\nset format y '10^{%T}'\nset autoscale xfix\n"
+       "set grid xtics ytics lc rgb '#dddddd'\n";
   s += fmt::format("set lmargin at screen {}\nset rmargin at screen {}\n", gp::kLeft, gp::kRight);
   const std::size_t n = channels.size();
   const int height = static_cast<int>(std::min<std::size_t>(150 + 260 * n, 2000));
@@ -71,8 +79,8 @@ std::optional<FigureScript> spectra_overlay(const std::filesystem::path& figures
     body += fmt::format("  plot {}\n", fmt::join(elements, ", "));
   }
   body += "  unset multiplot\n";
-  s += gp::multi_output("fin_spectra", body, gp::kWidth, height);
-  return FigureScript{"fin_spectra", std::move(s)};
+  s += gp::multi_output(name, body, gp::kWidth, height);
+  return FigureScript{name, std::move(s)};
 }
 
 //! The overlays of a plant's channels (a plant without an overlay hook of its own): per
@@ -82,15 +90,15 @@ OverlayPlan channel_overlays(const FigureOptions& options) {
   p.columns_doc = "1 t [s]";
   p.using_expr = "(column(\"t\"))";
   int k = 1;
+  const auto value = [](const std::string& column, bool degrees) {
+    return degrees ? fmt::format(":(deg(column(\"{}\")))", column)
+                   : fmt::format(":(column(\"{}\"))", column);
+  };
   for (const FigureOptions::Channel& c : options.channels) {
     const sim::ColumnInfo y = column_words(options, c.spec.output),
                           u = column_words(options, c.spec.actuator);
     const bool angle = c.spec.angle, fin = c.spec.actuator_unit == "rad";
     const std::string y_unit = angle ? "°" : c.spec.unit, u_unit = fin ? "°" : c.spec.actuator_unit;
-    const auto value = [](const std::string& column, bool degrees) {
-      return degrees ? fmt::format(":(deg(column(\"{}\")))", column)
-                     : fmt::format(":(column(\"{}\"))", column);
-    };
     p.using_expr +=
         value(c.spec.output, angle) + value(c.spec.reference, angle) + value(c.spec.actuator, fin);
     p.columns_doc +=
@@ -104,6 +112,19 @@ OverlayPlan channel_overlays(const FigureOptions& options) {
     p.overlays.push_back({c.spec.actuator, u.words, "", fmt::format("{} [{}]", u.symbol, u_unit),
                           k + 3, 0, false, true, limit, u_unit});
     k += 3;
+  }
+  // Each angle of the state that no channel tracks (a pendulum, a beam, a rotor): what a reader
+  // of an under-actuated plant checks first.
+  for (const sim::ColumnInfo& col : options.columns) {
+    if (col.unit != "rad" ||
+        std::any_of(options.channels.begin(), options.channels.end(),
+                    [&](const FigureOptions::Channel& c) { return c.spec.output == col.name; }))
+      continue;
+    p.using_expr += value(col.name, true);
+    p.columns_doc += fmt::format(", {} {} [°]", k + 1, col.name);
+    p.overlays.push_back({col.name, fmt::format("{} {}", col.words, col.symbol), "",
+                          fmt::format("{} [°]", col.symbol), k + 1, 0, false, false});
+    k += 1;
   }
   return p;
 }

@@ -509,6 +509,29 @@ TEST(Overlays, OnePanelPerControllerEachWithTheReferenceAndTheSameAxes) {
   fs::remove_all(dir);
 }
 
+TEST(Overlays, AnUnderActuatedPlantsUntrackedAnglesHaveOverlaysOfTheirOwn) {
+  // The cart–pole's channel tracks the cart; its pole angle θ is drawn too, in degrees.
+  const fs::path file = fs::path(AFSMC_SOURCE_DIR) / "scenarios" / "cart-pole.toml";
+  const afsmc::io::ReadScenario read =
+      afsmc::io::read_scenario_file(file, {"simulation.duration_s=1"});
+  const auto run = afsmc::io::assemble(read);
+  const FigureOptions o = afsmc::io::figure_options(read.scenario, *run);
+  const fs::path dir = temp_dir("overlay_angles");
+  std::vector<afsmc::io::ComparisonEntry> entries(2);
+  entries[0].controller = "afsmc";
+  entries[1].controller = "smc";
+  for (auto& e : entries) {
+    e.run_dir = dir / e.controller;
+    e.status = "finished";
+  }
+  const auto scripts = afsmc::io::overlay_scripts(dir / "figures", "cmp", entries, o);
+  EXPECT_EQ(figure_names(scripts), (std::vector<std::string>{"cart", "force", "theta"}));
+  EXPECT_TRUE(contains(text_of(scripts, "common"), ":(deg(column(\"theta\")))"));
+  EXPECT_TRUE(contains(text_of(scripts, "theta"), "pole angle"));
+  EXPECT_TRUE(contains(text_of(scripts, "theta"), "[°]"));
+  fs::remove_all(dir);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Rendering, with a fake gnuplot: processes, failures and the timeout.
 
