@@ -11,6 +11,7 @@
 
 #include "afsmc/disturbance/ocean_current.hpp"
 #include "afsmc/math/angle.hpp"
+#include "afsmc/sim/channel_spec.hpp"
 #include "afsmc/sim/sampled_loop.hpp"
 #include "plants/remus100/channel_names.hpp"
 #include "plants/remus100/fin_actuator.hpp"
@@ -102,6 +103,28 @@ class Vehicle {
   void disturbance_columns(std::vector<std::string>& names) const {
     for (const char* n : {"current_n", "current_e", "current_d"})
       names.emplace_back(n);
+  }
+  //! Its columns in words, symbols and SI units (sim::ColumnInfo), in the order of columns().
+  void column_info(std::vector<sim::ColumnInfo>& info) const {
+    info.insert(info.end(), {{"x", "north position", "x", "m"},
+                             {"y", "east position", "y", "m"},
+                             {"z", "depth", "z", "m"},
+                             {"phi", "roll", "φ", "rad"},
+                             {"theta", "pitch", "θ", "rad"},
+                             {"psi", "heading", "ψ", "rad"},
+                             {"u", "surge velocity", "u", "m/s"},
+                             {"v", "sway velocity", "v", "m/s"},
+                             {"w", "heave velocity", "w", "m/s"},
+                             {"p", "roll rate", "p", "rad/s"},
+                             {"q", "pitch rate", "q", "rad/s"},
+                             {"r", "yaw rate", "r", "rad/s"},
+                             {"delta_s", "stern planes", "δ_s", "rad"},
+                             {"delta_r", "rudders", "δ_r", "rad"},
+                             {"delta_s_cmd", "stern planes commanded", "δ_{s,c}", "rad"},
+                             {"delta_r_cmd", "rudders commanded", "δ_{r,c}", "rad"},
+                             {"current_n", "current north", "V_{c,N}", "m/s"},
+                             {"current_e", "current east", "V_{c,E}", "m/s"},
+                             {"current_d", "current down", "V_{c,D}", "m/s"}});
   }
   void log(const State& x, const Command& command, double*& row) const noexcept {
     for (Eigen::Index i = 6; i < 12; ++i)

@@ -475,3 +475,9 @@ def test_plot_draws_each_channel_with_its_actuator_as_steps_and_limits(name, tmp
     fig.savefig(tmp_path / "plot.png", dpi=80)
     assert (tmp_path / "plot.png").stat().st_size > 5000
     assert units["t"] == "s"
+    if name == "paper-nominal.toml":  # every state column has its unit (sim::ColumnInfo)
+        state = ("x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r",
+                 "delta_s", "delta_r", "delta_s_cmd", "delta_r_cmd",
+                 "current_n", "current_e", "current_d")
+        assert [units[n] for n in state] == ["m"] * 3 + ["rad"] * 3 + ["m/s"] * 3 + \
+            ["rad/s"] * 3 + ["rad"] * 4 + ["m/s"] * 3

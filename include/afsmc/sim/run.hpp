@@ -89,8 +89,9 @@ class Run {
   [[nodiscard]] virtual std::span<const std::string> plant_columns() const noexcept = 0;
   //! Those of them no controller can change (disturbances).
   [[nodiscard]] virtual std::span<const std::string> disturbance_columns() const noexcept = 0;
-  //! The plant's columns in words (sim::ColumnInfo), for the generic figures; none: the plant
-  //! has figures of its own (the REMUS).
+  //! The plant's columns in words, symbols and units (sim::ColumnInfo): the generic figures'
+  //! words (a plant with figures of its own draws them with its own), the units of Python's
+  //! Trajectory.units; none when the plant declares none.
   [[nodiscard]] virtual std::span<const ColumnInfo> column_info() const noexcept = 0;
   //! The acceptance verdict on the rows logged so far (the run's, once it has ended).
   [[nodiscard]] virtual Acceptance acceptance() const = 0;
