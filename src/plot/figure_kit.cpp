@@ -57,6 +57,15 @@ sim::ColumnInfo column_words(const FigureOptions& o, const std::string& column) 
   return {column, column, column, ""};
 }
 
+namespace {
+//! A fin's column in the unit the figure shows it in, for `using`: (deg(column("X"))) or
+//! (column("X")).
+std::string shown_value(const Fin& f, std::string_view column) {
+  return f.degrees ? deg_of(column) : "(" + col(column) + ")";
+}
+
+}  // namespace
+
 std::vector<Series> actuator_series(const std::vector<std::string>& columns,
                                     const std::vector<Fin>& fins) {
   const auto has = [&](const std::string& name) {
@@ -64,9 +73,7 @@ std::vector<Series> actuator_series(const std::vector<std::string>& columns,
   };
   std::vector<Series> series;
   for (const Fin& f : fins) {
-    const auto value = [&](const std::string& c) {
-      return f.degrees ? deg_of(c) : fmt::format("({})", col(c));
-    };
+    const auto value = [&](const std::string& c) { return shown_value(f, c); };
     if (has(f.actual))
       series.push_back({f.actual, value(f.actual), fmt::format("{} [{}]", f.actual, f.unit)});
     if (has(f.command))
@@ -223,9 +230,6 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
           "\n  }\n";
   if (zoom) {
     const std::string period = period_words(zoom->control_period);
-    const auto value = [&](std::string_view column) {
-      return f.degrees ? deg_of(column) : "(" + col(column) + ")";
-    };
     const std::string data = "'../actuator_window.csv' using (column(\"t_" + f.actual + "\")):";
     body += fmt::format(
         "  unset object 1\n"
@@ -241,12 +245,13 @@ std::optional<FigureScript> fin_figure(const SeriesPlan& plan, const Fin& f,
         zoom->periods, f.actual, gp::kBottom, period, zoom->moves ? "" : " (it does not move)");
     std::vector<std::string> window;
     if (zoom->follows) {
-      window.push_back(element(data + value(f.command), "with steps ls 1 lw 1.5",
+      window.push_back(element(data + shown_value(f, f.command), "with steps ls 1 lw 1.5",
                                fmt::format("{} = its command, held over each period", f.symbol)));
     } else {
-      window.push_back(element(data + value(f.command), "with steps ls 3 lw 1.2",
+      window.push_back(element(data + shown_value(f, f.command), "with steps ls 3 lw 1.2",
                                fmt::format("command {}, held", f.command_symbol)));
-      window.push_back(element(data + value(f.actual), "with linespoints ls 1 lw 1.5 pt 7 ps 0.4",
+      window.push_back(element(data + shown_value(f, f.actual),
+                               "with linespoints ls 1 lw 1.5 pt 7 ps 0.4",
                                fmt::format("actual {}, every {}", f.symbol, period)));
     }
     body += "  if (has_limit) {\n    " + plot_command(window) + ", \\\n     " +
@@ -342,19 +347,15 @@ std::string common_script(const SeriesPlan& plan, const FigureOptions& options,
   for (const Fin& f : fins) {
     const FigureOptions::Zoom* zoom = plan.has(f.actual) ? options.zoom(f.actual) : nullptr;
     if (zoom == nullptr) continue;
-    const std::string value = f.degrees ? "deg(column(\"{}\"))" : "column(\"{}\")";
-    const auto of = [&](std::string_view column) {
-      return fmt::format(fmt::runtime(value), column);
-    };
     // Its y range: the samples' (actual and command), within ±1.18 × the limit, at least 2 % of
     // it, padded.
     s += fmt::format(
         "  # {0}: its last {1} control periods (the zoom of {2}.gp), the values' range\n"
         "  stats '../actuator_window.csv' using (column(\"t_{0}\")) nooutput\n"
         "  afsmc_zoom_{0}_from = STATS_min\n  afsmc_zoom_{0}_to = STATS_max\n"
-        "  stats '../actuator_window.csv' using ({3}) nooutput\n"
+        "  stats '../actuator_window.csv' using {3} nooutput\n"
         "  afsmc_lo = STATS_min\n  afsmc_hi = STATS_max\n"
-        "  stats '../actuator_window.csv' using ({4}) nooutput\n"
+        "  stats '../actuator_window.csv' using {4} nooutput\n"
         "  afsmc_lo = STATS_min < afsmc_lo ? STATS_min : afsmc_lo\n"
         "  afsmc_hi = STATS_max > afsmc_hi ? STATS_max : afsmc_hi\n"
         "  if ({5} == {5}) {{\n"
@@ -368,7 +369,8 @@ std::string common_script(const SeriesPlan& plan, const FigureOptions& options,
         "  afsmc_pad = afsmc_hi > afsmc_lo ? 0.08*(afsmc_hi - afsmc_lo) : "
         "(abs(afsmc_lo) > 0 ? 0.05*abs(afsmc_lo) : 1)\n"
         "  afsmc_zoom_{0}_lo = afsmc_lo - afsmc_pad\n  afsmc_zoom_{0}_hi = afsmc_hi + afsmc_pad\n",
-        f.actual, zoom->periods, f.figure, of(f.actual), of(f.command), f.limit);
+        f.actual, zoom->periods, f.figure, shown_value(f, f.actual), shown_value(f, f.command),
+        f.limit);
   }
   // The datablocks are whitespace-separated and have no header line.
   s += "  set datafile separator whitespace\n"

@@ -57,10 +57,14 @@ std::string metric_words(const Campaign& campaign, const std::string& name) {
 }
 
 // The range that shows every cell of an axis whole: half a step beyond its ends.
+// Half a grid step of an axis (a cell's half width); for one value a width that shows it.
+double half_step(const std::vector<double>& v) {
+  return v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)
+                      : std::max(0.5, 0.1 * std::abs(v.front()));
+}
+
 std::string axis_range(const std::vector<double>& v) {
-  const double half = v.size() > 1
-                          ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)
-                          : std::max(0.5, 0.1 * std::abs(v.front()));
+  const double half = half_step(v);
   return fmt::format("[{}:{}]", gp::number(v.front() - half), gp::number(v.back() + half));
 }
 
@@ -139,10 +143,6 @@ std::vector<FigureScript> sweep_figure_scripts(const std::string& scenario,
       "  set tics out nomirror\n  unset key\n  set xrange {}\n  set yrange {}\n{}{}",
       gp::quote(axis_label(plant, key1)), gp::quote(axis_label(plant, key2)), axis_range(*a[0]),
       axis_range(*a[1]), tics("x", *a[0]), tics("y", *a[1]));
-  const auto half_step = [](const std::vector<double>& v) {
-    return v.size() > 1 ? 0.5 * (v.back() - v.front()) / static_cast<double>(v.size() - 1)
-                        : std::max(0.5, 0.1 * std::abs(v.front()));
-  };
   // Grey boxes under the cells a map leaves out (column 6 of $cells is 0 there).
   const std::string grey = fmt::format(
       "$cells using ($6 == 0 ? $1 : NaN):2:({}):({}) with boxxyerror fs solid 1.0 noborder "
